@@ -206,16 +206,32 @@ void StepSimulator::record(const SimTK::State& s, Detail detail, Sample& out) co
 }
 
 StepResult StepSimulator::simulate(const Solution& sol, Detail detail) const {
+    SimTK::State s;
+    std::string reason;
+    const StepStatus status = initialState(sol, s, reason);
+    const double T = sol.strideDuration;
+    const double target = settings_.fullStride ? T : T / 2;
+    if (status != StepStatus::Ok) {
+        StepResult r;
+        r.status = status;
+        r.reason = reason;
+        r.initialState = s;
+        r.finalState = s;
+        r.targetTime = target;
+        return r;
+    }
+    return simulateFrom(s, target, detail);
+}
+
+StepResult StepSimulator::simulateFrom(const SimTK::State& initial, double duration,
+                                       Detail detail) const {
     using Clock = std::chrono::steady_clock;
     const auto start = Clock::now();
     StepResult r;
-    SimTK::State s;
-    r.status = initialState(sol, s, r.reason);
+    SimTK::State s = initial;
     r.initialState = s;
     r.finalState = s;
-    const double T = sol.strideDuration;
-    r.targetTime = settings_.fullStride ? T : T / 2;
-    if (r.status != StepStatus::Ok) return r;
+    r.targetTime = s.getTime() + duration;
 
     const SimTK::MultibodySystem& sys = model_.system();
     auto integ = makeIntegrator(settings_.integrator, sys);
@@ -224,7 +240,8 @@ StepResult StepSimulator::simulate(const Solution& sol, Detail detail) const {
     integ->setAllowInterpolation(true);
     integ->setInternalStepLimit(1000);
     integ->setFinalTime(r.targetTime);
-    const int nSamples = std::max(2, static_cast<int>(std::ceil(r.targetTime / settings_.sampleInterval - 1e-9)) + 1);
+    const double t0 = s.getTime();
+    const int nSamples = std::max(2, static_cast<int>(std::ceil(duration / settings_.sampleInterval - 1e-9)) + 1);
     r.samples.reserve(nSamples);
 
     const Coordinate& rot = model_.coordinates()[0];
@@ -255,7 +272,7 @@ StepResult StepSimulator::simulate(const Solution& sol, Detail detail) const {
             record(st, detail, r.samples.back());
         }
         for (int k = 1; k < nSamples; ++k) {
-            const double tk = k == nSamples - 1 ? r.targetTime : k * settings_.sampleInterval;
+            const double tk = k == nSamples - 1 ? r.targetTime : t0 + k * settings_.sampleInterval;
             while (integ->getTime() < tk * (1 - 1e-14)) {
                 integ->stepTo(tk);
                 if (integ->getNumStepsTaken() > settings_.maxSteps) {

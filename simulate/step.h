@@ -58,6 +58,11 @@ public:
     // The initial state at right heel-strike, or a status explaining why not.
     StepStatus initialState(const Solution& s, SimTK::State& state, std::string& reason) const;
     StepResult simulate(const Solution& s, Detail detail = Detail::Cost) const;
+    // Integrates `duration` seconds from any state of this model's System (its
+    // controls are the ControlValues held in the state), with the same caps,
+    // fall checks and sampling as simulate(). Used for perturbed initial states.
+    StepResult simulateFrom(const SimTK::State& initial, double duration,
+                            Detail detail = Detail::Cost) const;
 
     // Names of the OutputSource values in Sample::outputs.
     const std::vector<std::string>& outputNames() const { return outputNames_; }
