@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "app/commands.h"
 #include "common/input_error.h"
 #include "model/model_summary.h"
 #include "model/runner_model.h"
@@ -26,6 +27,8 @@ const char* kUsage =
     "  stride optimize EXPERIMENT.yaml -o DIR optimize the controls of an experiment;\n"
     "        [--threads N] [--resume]       writes best.yaml, history.csv, checkpoint and\n"
     "        [--budget EVALS] [--seconds S] the simulation of the best solution\n"
+    "  stride bench [SOLUTION.yaml] [--json] simulation speed against the RK-Merson\n"
+    "        [--repeat N]                   baseline, accuracy against a 1e-8 reference\n"
     "  stride help                          this text\n"
     "\n"
     "Exit status: 0 done, 1 failure while running, 2 bad input (the message names\n"
@@ -124,6 +127,7 @@ int main(int argc, char** argv) {
         }
         if (cmd == "simulate") return simulate({args.begin() + 1, args.end()});
         if (cmd == "optimize") return optimize({args.begin() + 1, args.end()});
+        if (cmd == "bench") return benchCommand({args.begin() + 1, args.end()});
         std::cerr << "stride: unknown command '" << cmd << "'\n\n" << kUsage;
         return 2;
     } catch (const stride::InputError& e) {

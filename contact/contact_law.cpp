@@ -21,6 +21,24 @@ ContactPointForce contactPointForce(const ContactLawParameters& law,
     return f;
 }
 
+ContactPointJacobian contactPointJacobian(const ContactLawParameters& law,
+                                          const ContactPointKinematics& point) {
+    ContactPointJacobian j;
+    const ContactPointForce f = contactPointForce(law, point);
+    if (f.fy <= 0 || f.fy >= kMaxContactForce) return j;
+    // F_y = A d^n exp(-B ydot), d = -y: dF_y/dy = -n F_y / d, dF_y/dydot = -B F_y.
+    const double dFyDy = -law.exponent * f.fy / f.penetration;
+    const double dFyDydot = -law.damping * f.fy;
+    // F_x = -mu F_y tanh(xdot / gamma).
+    const double th = std::tanh(point.xdot / law.frictionVelocity);
+    j.dPosition[1][1] = dFyDy;
+    j.dVelocity[1][1] = dFyDydot;
+    j.dPosition[0][1] = -law.friction * th * dFyDy;
+    j.dVelocity[0][1] = -law.friction * th * dFyDydot;
+    j.dVelocity[0][0] = -law.friction * f.fy * (1 - th * th) / law.frictionVelocity;
+    return j;
+}
+
 double centerOfPressureX(const std::vector<ContactPointKinematics>& points,
                          const std::vector<ContactPointForce>& forces) {
     double moment = 0, fy = 0;

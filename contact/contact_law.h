@@ -42,6 +42,17 @@ struct ContactPointForce {
 ContactPointForce contactPointForce(const ContactLawParameters& law,
                                     const ContactPointKinematics& point);
 
+// Partial derivatives of one point's force (fx, fy) with respect to its
+// position (x, y) and velocity (xdot, ydot), exact for the law above (zero
+// out of contact and where F_y saturates at kMaxContactForce). Row i is
+// force component i (x, y), column j the variable j (x, y).
+struct ContactPointJacobian {
+    double dPosition[2][2] = {{0, 0}, {0, 0}};
+    double dVelocity[2][2] = {{0, 0}, {0, 0}};
+};
+ContactPointJacobian contactPointJacobian(const ContactLawParameters& law,
+                                          const ContactPointKinematics& point);
+
 // Forces of all points of one foot, their sum and the centre of pressure.
 struct FootContactForces {
     std::vector<ContactPointForce> points;

@@ -55,6 +55,45 @@ void FootContactElement::calcForce(const SimTK::State& s,
     }
 }
 
+void FootContactElement::addImplicitJacobians(const SimTK::State& s,
+                                              const SimTK::SimbodyMatterSubsystem& matter,
+                                              ImplicitJacobians& jac) const {
+    const FootContactForces& f = forces(s);
+    const auto& kinematics =
+        SimTK::Value<Cache>::downcast(s.getCacheEntry(forceSubsystem_, cacheIndex_)).get().kinematics;
+    SimTK::RowVector_<SimTK::Vec3> js;
+    const int nu = s.getNU();
+    std::vector<double> jx(nu), jy(nu);
+    for (std::size_t i = 0; i < points_.size(); ++i) {
+        if (f.points[i].fy <= 0) continue;
+        const ContactPointJacobian d = contactPointJacobian(law_, kinematics[i]);
+        matter.calcStationJacobian(s, points_[i].body.getMobilizedBodyIndex(), points_[i].station, js);
+        for (int a = 0; a < nu; ++a) {
+            const SimTK::Vec3& c = js[a];
+            jx[a] = c[0];
+            jy[a] = c[1];
+        }
+        // Q += J^T F: dQ/du = J^T (dF/dv) J, and with qdot = u for this tree
+        // of pins and a planar joint, dQ/dq = J^T (dF/dp) J.
+        for (int a = 0; a < nu; ++a) {
+            const double ja[2] = {jx[a], jy[a]};
+            if (ja[0] == 0 && ja[1] == 0) continue;
+            for (int b = 0; b < nu; ++b) {
+                const double jb[2] = {jx[b], jy[b]};
+                if (jb[0] == 0 && jb[1] == 0) continue;
+                double du = 0, dq = 0;
+                for (int r = 0; r < 2; ++r)
+                    for (int c = 0; c < 2; ++c) {
+                        du += ja[r] * d.dVelocity[r][c] * jb[c];
+                        dq += ja[r] * d.dPosition[r][c] * jb[c];
+                    }
+                jac.dQdu(a, b) += du;
+                jac.dQdq(a, b) += dq;
+            }
+        }
+    }
+}
+
 SimTK::Vec2 FootContactElement::force(const SimTK::State& s) const {
     const FootContactForces& f = forces(s);
     return SimTK::Vec2(f.fx, f.fy);
@@ -116,6 +155,7 @@ void buildFootContact(const Config& element, BuildContext& ctx) {
         (void)handle;
         ctx.model.addFoot(foot);
         ctx.model.addOutput(foot);
+        ctx.model.addImplicitTerms(foot);
     }
 }
 

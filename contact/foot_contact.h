@@ -9,13 +9,15 @@
 
 #include "contact/contact_law.h"
 #include "model/elements.h"
+#include "model/implicit_terms.h"
 #include "model/outputs.h"
 
 namespace stride {
 
 class FootContactElement : public SimTK::Force::Custom::Implementation,
                            public FootGroundContact,
-                           public OutputSource {
+                           public OutputSource,
+                           public ImplicitTermsSource {
 public:
     struct Point {
         std::string name;  // "heel"
@@ -46,6 +48,11 @@ public:
     // "<name>.fx", "<name>.fy", "<name>.cop_x" (NaN without load).
     void outputNames(std::vector<std::string>& names) const override;
     void outputValues(const SimTK::State& s, std::vector<double>& values) const override;
+
+    // ImplicitTermsSource: J_P^T (dF/dv) J_P and J_P^T (dF/dp) J_P over the
+    // loaded points, J_P the point's (x, y) station Jacobian.
+    void addImplicitJacobians(const SimTK::State& s, const SimTK::SimbodyMatterSubsystem& matter,
+                              ImplicitJacobians& j) const override;
 
     // Force::Custom::Implementation
     void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,

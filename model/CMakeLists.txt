@@ -8,6 +8,7 @@ add_library(stride_model
   runner_model.cpp
   builtin_elements.cpp
   model_summary.cpp
+  implicit_terms.cpp
 )
 target_include_directories(stride_model PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(stride_model PUBLIC stride_common SimTKsimbody SimTKmath SimTKcommon)

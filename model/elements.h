@@ -8,6 +8,12 @@
 
 namespace stride {
 
+// Everything the simulation records of a muscle at one sample (SI).
+struct MuscleSample {
+    double excitation = 0, activation = 0, fiberLength = 0, fiberVelocity = 0, tendonForce = 0,
+           tendonStrain = 0, metabolicRate = 0;
+};
+
 class Muscle {
 public:
     virtual ~Muscle() = default;
@@ -33,6 +39,11 @@ public:
     virtual double tendonStrain(const SimTK::State& s) const = 0;    // (L_MT - L_CE - Ls)/Ls
     virtual double metabolicRate(const SimTK::State& s) const = 0;   // [W]
     virtual double mtLength(const SimTK::State& s) const = 0;        // L_MT [m] (Position)
+    // All the sampled values at once (an element can read its cache once).
+    virtual MuscleSample sample(const SimTK::State& s) const {
+        return {excitation(s), activation(s), fiberLength(s), fiberVelocity(s), tendonForce(s),
+                tendonStrain(s), metabolicRate(s)};
+    }
 
     // Initial-state helpers.
     // Activation rate da/dt of the activation ODE alone (no State needed).

@@ -11,6 +11,7 @@
 #include "model/build_context.h"
 #include "model/controls.h"
 #include "model/elements.h"
+#include "model/implicit_terms.h"
 #include "model/outputs.h"
 
 namespace stride {
@@ -60,6 +61,8 @@ public:
     const FootGroundContact* foot(const std::string& side) const;
     const std::vector<const OutputSource*>& outputs() const { return outputs_; }
     const std::vector<const PassiveMomentSource*>& passiveElements() const { return passive_; }
+    // Elements that describe their stiff terms to the linearly implicit integrator.
+    const std::vector<const ImplicitTermsSource*>& implicitTerms() const { return implicit_; }
 
     // Registration, used by element factories during build().
     // A muscle's group gets an excitation channel the first time it is seen.
@@ -68,6 +71,7 @@ public:
     void addFoot(const FootGroundContact* f) { feet_.push_back(f); }
     void addOutput(const OutputSource* o) { outputs_.push_back(o); }
     void addPassive(const PassiveMomentSource* p) { passive_.push_back(p); }
+    void addImplicitTerms(const ImplicitTermsSource* e) { implicit_.push_back(e); }
 
 private:
     RunnerModel() = default;
@@ -88,6 +92,7 @@ private:
     std::vector<const FootGroundContact*> feet_;
     std::vector<const OutputSource*> outputs_;
     std::vector<const PassiveMomentSource*> passive_;
+    std::vector<const ImplicitTermsSource*> implicit_;
 };
 
 }  // namespace stride

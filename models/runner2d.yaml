@@ -216,9 +216,13 @@ energetics:
 
 # How a step is simulated (simulation.md).
 simulation:
-  integrator: rk_merson       # rk_merson | rk_feldberg | rk3 | cpodes | semi_explicit_euler2 | verlet
-  accuracy: 1.0e-3
-  max_step: 0.01              # [s]
+  # ros2: stride's linearly implicit W-method (simulate/ros2_integrator.h),
+  # about 25x faster than rk_merson at 1e-3 and within 0.1 deg and 0.02 BW of a
+  # 1e-8 reference (`stride bench`). Simbody's: rk_merson | rk_feldberg | rk3 |
+  # rk2 | cpodes | semi_explicit_euler2 | verlet | explicit_euler.
+  integrator: ros2
+  accuracy: 2.0e-2            # ros2: local error per step, weights 1 rad/m (q), 10 rad/s (u), |z| (z)
+  max_step: 0.002             # [s] ros2 records at its steps and interpolates onto the output grid
   max_steps: 200000           # integrator steps per simulation (cap)
   max_wall_seconds: 20.0      # wall time per simulation (cap)
   fall:                       # a fall ends the step early

@@ -48,7 +48,7 @@ void HillMuscle::realizePosition(const SimTK::State& s) const {
     double t[hill::MusclePathPolynomial::kMaxCoordinates] = {0, 0};
     for (std::size_t j = 0; j < coordinates_.size(); ++j) {
         const HillPathCoordinate& c = coordinates_[j];
-        t[j] = c.userSign * matter_.getMobilizedBody(c.body).getOneQ(s, c.mobilizerQ);
+        t[j] = c.userSign * s.getQ()[c.q];
     }
     double dLdt[hill::MusclePathPolynomial::kMaxCoordinates] = {0, 0};
     pos.mtLength = path_.lengthAndGradient(t, dLdt);
@@ -76,17 +76,63 @@ void HillMuscle::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialV
     d.tendonStrain = hill::tendonStrain(p_, pos.mtLength, L);
     d.forceLength = hill::forceLength(p_, L / p_.optimalFiberLength);
     d.fiberVelocity = hill::fiberVelocity(p_, d.tendonForce, a, L);
-    d.metabolic = hill::metabolicRates(p_, u, a, L, d.fiberVelocity, d.tendonForce);
 
     SimTK::Vector& zdot = s.updZDot(forces_);
     zdot[zStart_] = d.activationRate;
     zdot[zStart_ + 1] = d.fiberVelocity;
 
     // Virtual work: the tendon pulls to shorten the path, tau_q = -F_SE dL/dq.
-    for (std::size_t j = 0; j < coordinates_.size(); ++j) {
-        const HillPathCoordinate& c = coordinates_[j];
-        matter_.getMobilizedBody(c.body).applyOneMobilityForce(
-            s, c.mobilizerQ, -d.tendonForce * pos.lengthGradient[j], mobilityForces);
+    for (std::size_t j = 0; j < coordinates_.size(); ++j)
+        mobilityForces[coordinates_[j].u] -= d.tendonForce * pos.lengthGradient[j];
+}
+
+hill::MetabolicRates HillMuscle::metabolic(const SimTK::State& s) const {
+    const DynamicsValues& d = dynamics(s);
+    return hill::metabolicRates(p_, d.excitation, d.activation, d.fiberLength, d.fiberVelocity,
+                                d.tendonForce);
+}
+
+MuscleSample HillMuscle::sample(const SimTK::State& s) const {
+    const DynamicsValues& d = dynamics(s);
+    MuscleSample m;
+    m.excitation = d.excitation;
+    m.activation = d.activation;
+    m.fiberLength = d.fiberLength;
+    m.fiberVelocity = d.fiberVelocity;
+    m.tendonForce = d.tendonForce;
+    m.tendonStrain = d.tendonStrain;
+    m.metabolicRate = hill::metabolicRates(p_, d.excitation, d.activation, d.fiberLength,
+                                           d.fiberVelocity, d.tendonForce)
+                          .total;
+    return m;
+}
+
+void HillMuscle::addImplicitJacobians(const SimTK::State& s, const SimTK::SimbodyMatterSubsystem&,
+                                      ImplicitJacobians& jac) const {
+    const DynamicsValues& d = dynamics(s);
+    const PositionValues& pos = position(s);
+    const int za = s.getZStart(forces_) + zStart_;
+    const int zl = za + 1;
+    jac.dzdotDz[za] += hill::activationRateSlope(p_, d.excitation);
+    jac.dzdotDz[zl] += hill::fiberVelocityLengthJacobian(p_, pos.mtLength, d.activation, d.fiberLength);
+    // F_SE(L_MT - L_CE): dF/dL_MT = -dF/dL_CE = kT.
+    const double kT = -hill::tendonForceFiberSlope(p_, pos.mtLength, d.fiberLength);
+    const hill::FiberVelocityPartials v =
+        hill::fiberVelocityPartials(p_, d.tendonForce, d.activation, d.fiberLength);
+    double hessian[hill::MusclePathPolynomial::kMaxCoordinates][hill::MusclePathPolynomial::kMaxCoordinates];
+    path_.hessian(hessian);
+    const std::size_t n = coordinates_.size();
+    for (std::size_t j = 0; j < n; ++j) {
+        const HillPathCoordinate& cj = coordinates_[j];
+        // Q_j = -F_SE G_j, G_j = dL_MT/dq_j.
+        jac.dQdz(cj.u, zl) += kT * pos.lengthGradient[j];
+        jac.dzdotDq(zl, cj.q) += v.dForce * kT * pos.lengthGradient[j];
+        for (std::size_t k = 0; k < n; ++k) {
+            const HillPathCoordinate& ck = coordinates_[k];
+            const double curvature = hessian[j][k] * cj.userSign * ck.userSign;
+            jac.dQdq(cj.u, ck.q) -= kT * pos.lengthGradient[j] * pos.lengthGradient[k] +
+                                    d.tendonForce * curvature;
+        }
     }
 }
 
@@ -134,7 +180,7 @@ void HillMuscle::outputValues(const SimTK::State& s, std::vector<double>& values
     values.push_back(d.fiberVelocity);
     values.push_back(d.tendonForce);
     values.push_back(d.tendonStrain);
-    values.push_back(d.metabolic.total);
+    values.push_back(metabolic(s).total);
 }
 
 namespace {
@@ -153,7 +199,7 @@ void buildHillMuscles(const Config& element, BuildContext& ctx) {
             const Config where = coordinateNames.at(i);
             const Coordinate& c = ctx.coordinate(where, def.pathCoordinates[i] + "_" + side);
             if (!c.isAngle) where.fail("a muscle path crosses joint angles; '" + c.name + "' is not one");
-            coords.push_back({c.name, c.body, c.mobilizerQ, c.userSign});
+            coords.push_back({c.name, c.body, c.mobilizerQ, c.userSign, c.q, c.u});
         }
         // The left side runs the right side's pattern half a stride later (simulation.md 1).
         const double phaseShift = side == "l" ? 0.5 : 0.0;
@@ -164,6 +210,7 @@ void buildHillMuscles(const Config& element, BuildContext& ctx) {
         muscle->setForceIndex(force.getForceIndex());
         ctx.model.addMuscle(muscle);
         ctx.model.addOutput(muscle);
+        ctx.model.addImplicitTerms(muscle);
     }
 }
 

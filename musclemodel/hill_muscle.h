@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "model/elements.h"
+#include "model/implicit_terms.h"
 #include "model/outputs.h"
 #include "musclemodel/hill_physics.h"
 #include "musclemodel/muscle_path.h"
@@ -25,11 +26,14 @@ struct HillPathCoordinate {
     SimTK::MobilizedBodyIndex body;
     int mobilizerQ = 0;
     double userSign = 1.0;
+    SimTK::QIndex q;  // global indices of the coordinate and its speed
+    SimTK::UIndex u;
 };
 
 class HillMuscle : public SimTK::Force::Custom::Implementation,
                    public Muscle,
-                   public OutputSource {
+                   public OutputSource,
+                   public ImplicitTermsSource {
 public:
     // The values a HillMuscle reports, computed in calcForce.
     struct DynamicsValues {
@@ -41,7 +45,6 @@ public:
         double fiberVelocity = 0;   // dL_CE/dt [m/s], + lengthening
         double tendonForce = 0;     // F_SE = F_CE [N]
         double tendonStrain = 0;    // (L_MT - L_CE - Ls)/Ls
-        hill::MetabolicRates metabolic;
     };
     // q-only values, cached at Stage::Position.
     struct PositionValues {
@@ -83,9 +86,11 @@ public:
     double fiberVelocity(const SimTK::State& s) const override { return dynamics(s).fiberVelocity; }
     double tendonForce(const SimTK::State& s) const override { return dynamics(s).tendonForce; }
     double tendonStrain(const SimTK::State& s) const override { return dynamics(s).tendonStrain; }
-    double metabolicRate(const SimTK::State& s) const override {
-        return dynamics(s).metabolic.total;
-    }
+    // Computed on request from the Dynamics cache: the equations of motion
+    // do not need it, so calcForce does not pay for it.
+    double metabolicRate(const SimTK::State& s) const override { return metabolic(s).total; }
+    hill::MetabolicRates metabolic(const SimTK::State& s) const;
+    MuscleSample sample(const SimTK::State& s) const override;
     double mtLength(const SimTK::State& s) const override { return position(s).mtLength; }
     double activationRate(double u, double a) const override {
         return hill::activationRate(p_, u, a);
@@ -98,6 +103,13 @@ public:
     // .fiber_velocity, .tendon_force, .tendon_strain, .metabolic_rate
     void outputNames(std::vector<std::string>& names) const override;
     void outputValues(const SimTK::State& s, std::vector<double>& values) const override;
+
+    // ImplicitTermsSource: d(da/dt)/da, d(dL_CE/dt)/dL_CE, and the tendon's
+    // coupling of L_CE with the skeleton: dQ/dq (SEC stiffness along the path
+    // gradient, plus F_SE times the path's curvature), dQ/dL_CE and
+    // d(dL_CE/dt)/dq.
+    void addImplicitJacobians(const SimTK::State& s, const SimTK::SimbodyMatterSubsystem& matter,
+                              ImplicitJacobians& j) const override;
 
     // More than the interfaces give.
     const hill::HillParameters& parameters() const { return p_; }

@@ -99,6 +99,12 @@ double activationRate(const HillParameters& p, double u, double a) {
     return (u - a) * (c1 * u + c2);
 }
 
+double activationRateSlope(const HillParameters& p, double u) {
+    const double c2 = 1.0 / p.tauDeact;
+    const double c1 = 1.0 / p.tauAct - c2;
+    return -(c1 * u + c2);
+}
+
 double tendonForce(const HillParameters& p, double mtLength, double fiberLength) {
     const double stretch = mtLength - fiberLength - p.tendonSlackLength;
     return stretch > 0 ? p.tendonStiffness * stretch * stretch : 0.0;

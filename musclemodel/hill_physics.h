@@ -65,6 +65,8 @@ double forceLengthSlope(const HillParameters& p, double lce);
 // He et al. (1991): da/dt = (u - a)(c1 u + c2), c2 = 1/tau_deact,
 // c1 = 1/tau_act - c2. No clamping: callers keep u in [0, 1].
 double activationRate(const HillParameters& p, double u, double a);
+// d(da/dt)/da = -(c1 u + c2) [1/s]: the 1x1 Jacobian of the activation ODE.
+double activationRateSlope(const HillParameters& p, double u);
 
 // SEC: F_SE = k_SE (L_MT - L_CE - Ls)^2 when taut, else 0 [N].
 double tendonForce(const HillParameters& p, double mtLength, double fiberLength);

@@ -35,6 +35,17 @@ double MusclePathPolynomial::lengthAndGradient(const double* t, double* gradient
     return length(t);
 }
 
+void MusclePathPolynomial::hessian(double h[kMaxCoordinates][kMaxCoordinates]) const {
+    if (numCoordinates_ == 1) {
+        h[0][0] = 2.0 * c_[2];
+        h[0][1] = h[1][0] = h[1][1] = 0.0;
+    } else {
+        h[0][0] = 2.0 * c_[3];
+        h[1][1] = 2.0 * c_[4];
+        h[0][1] = h[1][0] = c_[5];
+    }
+}
+
 double MusclePathPolynomial::momentArm(const double* t, int j) const {
     double gradient[kMaxCoordinates] = {0, 0};
     lengthAndGradient(t, gradient);

@@ -29,6 +29,8 @@ public:
     double length(const double* t) const;
     // L_MT and dL/dt_j, j < numCoordinates().
     double lengthAndGradient(const double* t, double* gradient) const;
+    // d2L/dt_j dt_k (constant for a second-order polynomial), j, k < numCoordinates().
+    void hessian(double h[kMaxCoordinates][kMaxCoordinates]) const;
     // r_j = -dL/dt_j [m].
     double momentArm(const double* t, int j) const;
 

@@ -107,6 +107,12 @@ void JointDampingElement::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK:
         mobilityForces[joints_[i].coordinate.u] += generalizedForce(s, i);
 }
 
+void JointDampingElement::addImplicitJacobians(const SimTK::State&,
+                                               const SimTK::SimbodyMatterSubsystem&,
+                                               ImplicitJacobians& jac) const {
+    for (const DampedJoint& j : joints_) jac.dQdu(j.coordinate.u, j.coordinate.u) -= j.damping;
+}
+
 // --- MtpSpringElement ---
 
 MtpSpringElement::MtpSpringElement(const std::string& side, Coordinate mtp,
@@ -135,6 +141,13 @@ void MtpSpringElement::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::Sp
 SimTK::Real MtpSpringElement::calcPotentialEnergy(const SimTK::State& s) const {
     const double q = coordinateValue(s, mtp_);
     return 0.5 * controls_.get(s).mtpStiffness * q * q;
+}
+
+void MtpSpringElement::addImplicitJacobians(const SimTK::State& s,
+                                            const SimTK::SimbodyMatterSubsystem&,
+                                            ImplicitJacobians& jac) const {
+    // Q = userSign * (-k * userSign * q) = -k q.
+    jac.dQdq(mtp_.u, mtp_.q) -= controls_.get(s).mtpStiffness;
 }
 
 // --- ArmSwingElement ---
@@ -216,7 +229,9 @@ void buildJointDamping(const Config& element, BuildContext& ctx) {
             if (it == coefficients.end()) continue;
             joints.push_back({key, sideCoordinate(ctx, element[key], key, side), it->second});
         }
-        ctx.model.addOutput(addForce(ctx, new JointDampingElement(side, std::move(joints))));
+        auto* damping = addForce(ctx, new JointDampingElement(side, std::move(joints)));
+        ctx.model.addOutput(damping);
+        ctx.model.addImplicitTerms(damping);
     }
 }
 
@@ -224,7 +239,9 @@ void buildMtpSpring(const Config& element, BuildContext& ctx) {
     checkMtpSpringKeys(element);
     for (const std::string& side : ctx.sides(element)) {
         const Coordinate& mtp = sideCoordinate(ctx, element, "mtp", side);
-        ctx.model.addOutput(addForce(ctx, new MtpSpringElement(side, mtp, ctx.controls)));
+        auto* spring = addForce(ctx, new MtpSpringElement(side, mtp, ctx.controls));
+        ctx.model.addOutput(spring);
+        ctx.model.addImplicitTerms(spring);
     }
 }
 

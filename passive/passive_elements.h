@@ -11,6 +11,7 @@
 
 #include "model/build_context.h"
 #include "model/controls.h"
+#include "model/implicit_terms.h"
 #include "model/outputs.h"
 #include "passive/passive_laws.h"
 #include "passive/riener_edrich.h"
@@ -63,7 +64,9 @@ private:
 // Viscous damping M = -c qdot on the joints of one side. Outputs
 // "damping_<side>.<joint>_moment" [N m], + in the direction of the joint's user
 // angle (hip flexion, knee flexion, ankle dorsiflexion, MTP extension).
-class JointDampingElement : public SimTK::Force::Custom::Implementation, public OutputSource {
+class JointDampingElement : public SimTK::Force::Custom::Implementation,
+                            public OutputSource,
+                            public ImplicitTermsSource {
 public:
     struct DampedJoint {
         std::string name;  // base name, "knee"
@@ -84,6 +87,10 @@ public:
                    SimTK::Vector& mobilityForces) const override;
     SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
 
+    // ImplicitTermsSource: dQ/du = -c on each damped joint.
+    void addImplicitJacobians(const SimTK::State& s, const SimTK::SimbodyMatterSubsystem& matter,
+                              ImplicitJacobians& j) const override;
+
 private:
     std::string name_;
     std::vector<DampedJoint> joints_;
@@ -92,7 +99,9 @@ private:
 // The MTP spring M = -k_mtp theta of one side, k_mtp = the control
 // mtpStiffness of the State. Output "mtp_spring_<side>.moment" [N m], + in MTP
 // extension.
-class MtpSpringElement : public SimTK::Force::Custom::Implementation, public OutputSource {
+class MtpSpringElement : public SimTK::Force::Custom::Implementation,
+                         public OutputSource,
+                         public ImplicitTermsSource {
 public:
     MtpSpringElement(const std::string& side, Coordinate mtp, const ControlsElement& controls);
 
@@ -107,6 +116,10 @@ public:
                    SimTK::Vector_<SimTK::Vec3>& particleForces,
                    SimTK::Vector& mobilityForces) const override;
     SimTK::Real calcPotentialEnergy(const SimTK::State& s) const override;  // k q^2 / 2
+
+    // ImplicitTermsSource: dQ/dq = -k_mtp.
+    void addImplicitJacobians(const SimTK::State& s, const SimTK::SimbodyMatterSubsystem& matter,
+                              ImplicitJacobians& j) const override;
 
 private:
     std::string name_;

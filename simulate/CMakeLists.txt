@@ -2,10 +2,13 @@ add_library(stride_simulate
   solution.cpp
   settings.cpp
   step.cpp
+  ros2_integrator.cpp
   stride.cpp
   measures.cpp
   output_files.cpp
   run.cpp
+  compare.cpp
 )
 target_include_directories(stride_simulate PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
-target_link_libraries(stride_simulate PUBLIC stride_model stride_analysis stride_common)
+target_link_libraries(stride_simulate PUBLIC stride_model stride_analysis stride_common
+)

@@ -7,6 +7,7 @@
 #include <cstring>
 
 #include "common/atomic_file.h"
+#include "common/input_error.h"
 
 namespace stride {
 
@@ -14,7 +15,12 @@ SimulationSettings settingsFor(const RunnerModel& model, const SimulateOptions& 
     SimulationSettings s;
     if (model.config().has("simulation")) s = SimulationSettings::fromConfig(model.config()["simulation"]);
     if (opt.fullStride >= 0) s.fullStride = opt.fullStride == 1;
-    if (!opt.integrator.empty()) s.integrator = opt.integrator;
+    if (!opt.integrator.empty()) {
+        if (!isKnownIntegrator(opt.integrator))
+            throw InputError("", 0, "--integrator",
+                             "unknown integrator '" + opt.integrator + "' (" + knownIntegratorsText() + ")");
+        s.integrator = opt.integrator;
+    }
     if (opt.accuracy > 0) s.accuracy = opt.accuracy;
     return s;
 }

@@ -2,6 +2,23 @@
 
 namespace stride {
 
+namespace {
+const char* const kIntegrators[] = {"ros2", "rk_merson", "rk_feldberg", "rk3", "rk2", "cpodes",
+                                    "semi_explicit_euler2", "verlet", "explicit_euler"};
+}  // namespace
+
+bool isKnownIntegrator(const std::string& name) {
+    for (const char* k : kIntegrators)
+        if (name == k) return true;
+    return false;
+}
+
+std::string knownIntegratorsText() {
+    std::string t;
+    for (const char* k : kIntegrators) t += (t.empty() ? "" : ", ") + std::string(k);
+    return t;
+}
+
 SimulationSettings SimulationSettings::fromConfig(const Config& block) {
     SimulationSettings s;
     s.override(block);
@@ -13,14 +30,8 @@ void SimulationSettings::override(const Config& b) {
                  "contact_threshold_bw", "sample_interval", "full_stride"});
     if (b.has("integrator")) {
         integrator = b.string("integrator");
-        static const char* known[] = {"rk_merson", "rk_feldberg", "rk3", "rk2", "cpodes",
-                                      "semi_explicit_euler2", "verlet", "explicit_euler"};
-        bool ok = false;
-        for (const char* k : known) ok = ok || integrator == k;
-        if (!ok)
-            b["integrator"].fail("unknown integrator '" + integrator +
-                                 "' (rk_merson, rk_feldberg, rk3, rk2, cpodes, "
-                                 "semi_explicit_euler2, verlet, explicit_euler)");
+        if (!isKnownIntegrator(integrator))
+            b["integrator"].fail("unknown integrator '" + integrator + "' (" + knownIntegratorsText() + ")");
     }
     if (b.has("accuracy")) accuracy = b.inRange("accuracy", 1e-14, 1.0);
     if (b.has("max_step")) maxStep = b.positive("max_step");

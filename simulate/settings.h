@@ -6,6 +6,10 @@
 
 namespace stride {
 
+// The integrators `integrator:` accepts, and the message listing them.
+bool isKnownIntegrator(const std::string& name);
+std::string knownIntegratorsText();
+
 struct SimulationSettings {
     std::string integrator = "rk_merson";
     double accuracy = 1e-3;

@@ -1,5 +1,7 @@
 #include "simulate/step.h"
 
+#include "simulate/ros2_integrator.h"
+
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -22,8 +24,8 @@ namespace {
 
 const double kDeg = SimTK::Pi / 180.0;
 
-std::unique_ptr<SimTK::Integrator> makeIntegrator(const std::string& name,
-                                                  const SimTK::System& sys) {
+std::unique_ptr<SimTK::Integrator> makeSimbodyIntegrator(const std::string& name,
+                                                         const SimTK::System& sys) {
     using namespace SimTK;
     if (name == "rk_merson") return std::make_unique<RungeKuttaMersonIntegrator>(sys);
     if (name == "rk_feldberg") return std::make_unique<RungeKuttaFeldbergIntegrator>(sys);
@@ -34,6 +36,29 @@ std::unique_ptr<SimTK::Integrator> makeIntegrator(const std::string& name,
     if (name == "verlet") return std::make_unique<VerletIntegrator>(sys);
     return std::make_unique<ExplicitEulerIntegrator>(sys);
 }
+
+// Simbody's integrators as the sampling loop uses them: advance to a sample
+// time, read the (interpolated) state there.
+class SimbodyStepper {
+public:
+    SimbodyStepper(const SimTK::System& sys, const SimulationSettings& set, double finalTime)
+        : integ_(makeSimbodyIntegrator(set.integrator, sys)) {
+        integ_->setAccuracy(set.accuracy);
+        integ_->setMaximumStepSize(set.maxStep);
+        integ_->setAllowInterpolation(true);
+        integ_->setInternalStepLimit(1000);
+        integ_->setFinalTime(finalTime);
+    }
+    void initialize(const SimTK::State& s) { integ_->initialize(s); }
+    void stepTo(double t) { integ_->stepTo(t); }
+    const SimTK::State& state() const { return integ_->getState(); }
+    long steps() const { return integ_->getNumStepsTaken(); }
+    long attempted() const { return integ_->getNumStepsAttempted(); }
+    long realizations() const { return integ_->getNumRealizations(); }
+
+private:
+    std::unique_ptr<SimTK::Integrator> integ_;
+};
 
 bool allFinite(const SimTK::Vector& v) {
     for (int i = 0; i < v.size(); ++i)
@@ -49,28 +74,81 @@ const Coordinate* findAngle(const RunnerModel& m, const std::string& key) {
     return nullptr;
 }
 
+template <class T>
+void lerpInto(const std::vector<T>& a, const std::vector<T>& b, double w, std::vector<T>& out) {
+    out.resize(a.size());
+    for (std::size_t i = 0; i < a.size() && i < b.size(); ++i) out[i] = (1 - w) * a[i] + w * b[i];
+}
+
+// The sample at time t between two recorded ones (a.t <= t <= b.t): cubic
+// Hermite for the coordinates (their derivatives are the speeds: qdot = u for
+// this tree), linear for everything else.
+Sample interpolateSample(const Sample& a, const Sample& b, double t) {
+    const double h = b.t - a.t;
+    if (h <= 0) return a;
+    const double w = (t - a.t) / h;
+    Sample s;
+    s.t = t;
+    const double w2 = w * w, w3 = w2 * w;
+    const double h00 = 2 * w3 - 3 * w2 + 1, h10 = w3 - 2 * w2 + w, h01 = -2 * w3 + 3 * w2, h11 = w3 - w2;
+    s.q.resize(a.q.size());
+    for (std::size_t i = 0; i < a.q.size(); ++i) {
+        const bool hermite = a.u.size() == a.q.size();
+        s.q[i] = hermite ? h00 * a.q[i] + h10 * h * a.u[i] + h01 * b.q[i] + h11 * h * b.u[i]
+                         : (1 - w) * a.q[i] + w * b.q[i];
+    }
+    lerpInto(a.u, b.u, w, s.u);
+    s.comX = (1 - w) * a.comX + w * b.comX;
+    s.comY = (1 - w) * a.comY + w * b.comY;
+    s.comVx = (1 - w) * a.comVx + w * b.comVx;
+    s.comVy = (1 - w) * a.comVy + w * b.comVy;
+    lerpInto(a.footForce, b.footForce, w, s.footForce);
+    for (auto m : {&Sample::excitation, &Sample::activation, &Sample::fiberLength, &Sample::fiberVelocity,
+                   &Sample::tendonForce, &Sample::tendonStrain, &Sample::metabolicRate, &Sample::passive,
+                   &Sample::kneeContact, &Sample::outputs})
+        lerpInto(a.*m, b.*m, w, s.*m);
+    return s;
+}
+
 }  // namespace
 
 double periodicInitialActivation(const Muscle& m, const ControlValues& c) {
     const double T = c.strideDuration;
     const int n = 400;
     const double h = T / n;
-    auto u = [&](double t) { return c.excitation(m.channel(), t, m.phaseShift()); };
-    double a = 0;
-    for (int k = 0; k < n; ++k) a += u(k * h) / n;  // start from the mean excitation
-    for (int stride = 0; stride < 100; ++stride) {
-        const double a0 = a;
+    // The excitation at the RK4 nodes and midpoints, t = i h / 2.
+    std::vector<double> u(2 * n + 1);
+    for (int i = 0; i <= 2 * n; ++i) u[i] = c.excitation(m.channel(), i * h / 2, m.phaseShift());
+    // a(T) from a(0) = a0: one stride of RK4.
+    auto strideMap = [&](double a) {
         for (int k = 0; k < n; ++k) {
-            const double t = k * h;
-            const double k1 = m.activationRate(u(t), a);
-            const double k2 = m.activationRate(u(t + h / 2), a + h / 2 * k1);
-            const double k3 = m.activationRate(u(t + h / 2), a + h / 2 * k2);
-            const double k4 = m.activationRate(u(t + h), a + h * k3);
+            const double k1 = m.activationRate(u[2 * k], a);
+            const double k2 = m.activationRate(u[2 * k + 1], a + h / 2 * k1);
+            const double k3 = m.activationRate(u[2 * k + 1], a + h / 2 * k2);
+            const double k4 = m.activationRate(u[2 * k + 2], a + h * k3);
             a += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
         }
-        if (std::fabs(a - a0) < 1e-12) break;
+        return a;
+    };
+    // The periodic solution is the root of F(a0) = a(T; a0) - a0. The
+    // activation ODE is linear in a (He et al. 1991), so F is affine and the
+    // secant method lands on the root in one update; the loop also covers a
+    // muscle whose activation law is not linear, with fixed-point steps as a
+    // fallback when the secant is not defined.
+    double a0 = 0;
+    for (int k = 0; k < n; ++k) a0 += u[2 * k] / n;  // start from the mean excitation
+    double f0 = strideMap(a0) - a0;
+    double a1 = a0 + f0;
+    for (int iteration = 0; iteration < 100 && std::fabs(f0) > 1e-12; ++iteration) {
+        const double f1 = strideMap(a1) - a1;
+        if (std::fabs(f1) <= 1e-12) return a1;
+        const double slope = (f1 - f0) / (a1 - a0);
+        const double next = std::isfinite(slope) && slope != 0 ? a1 - f1 / slope : a1 + f1;
+        a0 = a1;
+        f0 = f1;
+        a1 = next;
     }
-    return a;
+    return std::fabs(f0) <= 1e-12 ? a0 : a1;
 }
 
 StepSimulator::StepSimulator(const RunnerModel& model, SimulationSettings settings)
@@ -173,14 +251,14 @@ void StepSimulator::record(const SimTK::State& s, Detail detail, Sample& out) co
                     &out.tendonForce, &out.tendonStrain, &out.metabolicRate})
         v->resize(nm);
     for (std::size_t i = 0; i < nm; ++i) {
-        const Muscle* m = model_.muscles()[i];
-        out.excitation[i] = m->excitation(s);
-        out.activation[i] = m->activation(s);
-        out.fiberLength[i] = m->fiberLength(s);
-        out.fiberVelocity[i] = m->fiberVelocity(s);
-        out.tendonForce[i] = m->tendonForce(s);
-        out.tendonStrain[i] = m->tendonStrain(s);
-        out.metabolicRate[i] = m->metabolicRate(s);
+        const MuscleSample m = model_.muscles()[i]->sample(s);
+        out.excitation[i] = m.excitation;
+        out.activation[i] = m.activation;
+        out.fiberLength[i] = m.fiberLength;
+        out.fiberVelocity[i] = m.fiberVelocity;
+        out.tendonForce[i] = m.tendonForce;
+        out.tendonStrain[i] = m.tendonStrain;
+        out.metabolicRate[i] = m.metabolicRate;
     }
     out.passive.clear();
     for (const auto* p : model_.passiveElements()) p->passiveMoments(s, out.passive);
@@ -234,12 +312,6 @@ StepResult StepSimulator::simulateFrom(const SimTK::State& initial, double durat
     r.targetTime = s.getTime() + duration;
 
     const SimTK::MultibodySystem& sys = model_.system();
-    auto integ = makeIntegrator(settings_.integrator, sys);
-    integ->setAccuracy(settings_.accuracy);
-    integ->setMaximumStepSize(settings_.maxStep);
-    integ->setAllowInterpolation(true);
-    integ->setInternalStepLimit(1000);
-    integ->setFinalTime(r.targetTime);
     const double t0 = s.getTime();
     const int nSamples = std::max(2, static_cast<int>(std::ceil(duration / settings_.sampleInterval - 1e-9)) + 1);
     r.samples.reserve(nSamples);
@@ -263,19 +335,74 @@ StepResult StepSimulator::simulateFrom(const SimTK::State& initial, double durat
         return true;
     };
 
+    if (settings_.integrator == "ros2") {
+        // Steps longer than the output grid: record at every accepted step
+        // (the state is realized there anyway) and interpolate onto the grid.
+        Ros2Integrator::Options o;
+        o.accuracy = settings_.accuracy;
+        o.maxStep = settings_.maxStep;
+        Ros2Integrator ros2(model_, o);
+        std::vector<Sample> recorded;
+        try {
+            ros2.initialize(s);
+            recorded.emplace_back();
+            record(ros2.state(), detail, recorded.back());
+            while (ros2.time() < r.targetTime - 1e-12) {
+                ros2.step(r.targetTime);
+                if (ros2.stepsTaken() > settings_.maxSteps) {
+                    r.status = StepStatus::StepLimit;
+                    r.reason = "more than " + std::to_string(settings_.maxSteps) + " integrator steps";
+                    break;
+                }
+                if (std::chrono::duration<double>(Clock::now() - start).count() > settings_.maxWallSeconds) {
+                    r.status = StepStatus::StepLimit;
+                    r.reason = "wall-time cap of " + std::to_string(settings_.maxWallSeconds) + " s";
+                    break;
+                }
+                if (!check(ros2.state())) break;
+                recorded.emplace_back();
+                record(ros2.state(), detail, recorded.back());
+            }
+        } catch (const std::exception& e) {
+            r.status = StepStatus::IntegratorFailed;
+            r.reason = e.what();
+        }
+        // Onto the grid t0 + k dt, up to the last recorded time.
+        const double tLast = recorded.back().t;
+        std::size_t j = 0;
+        for (int k = 0; k < nSamples; ++k) {
+            const double tk = k == nSamples - 1 ? r.targetTime : t0 + k * settings_.sampleInterval;
+            if (tk > tLast + 1e-12) break;
+            while (j + 1 < recorded.size() && recorded[j + 1].t < tk) ++j;
+            if (j + 1 >= recorded.size() || std::fabs(recorded[j].t - tk) < 1e-12)
+                r.samples.push_back(recorded[j]);
+            else
+                r.samples.push_back(interpolateSample(recorded[j], recorded[j + 1], tk));
+            r.samples.back().t = tk;
+        }
+        r.endTime = ros2.time();
+        r.finalState = ros2.state();
+        r.integratorSteps = ros2.stepsTaken();
+        r.realizations = ros2.realizations();
+        r.stepsAttempted = ros2.stepsAttempted();
+        r.wallSeconds = std::chrono::duration<double>(Clock::now() - start).count();
+        return r;
+    }
+
+    auto integ = std::make_unique<SimbodyStepper>(sys, settings_, r.targetTime);
     try {
         integ->initialize(s);
         {
-            const SimTK::State& st = integ->getState();
+            const SimTK::State& st = integ->state();
             sys.realize(st, SimTK::Stage::Dynamics);
             r.samples.emplace_back();
             record(st, detail, r.samples.back());
         }
         for (int k = 1; k < nSamples; ++k) {
             const double tk = k == nSamples - 1 ? r.targetTime : t0 + k * settings_.sampleInterval;
-            while (integ->getTime() < tk * (1 - 1e-14)) {
+            while (integ->state().getTime() < tk * (1 - 1e-14)) {
                 integ->stepTo(tk);
-                if (integ->getNumStepsTaken() > settings_.maxSteps) {
+                if (integ->steps() > settings_.maxSteps) {
                     r.status = StepStatus::StepLimit;
                     r.reason = "more than " + std::to_string(settings_.maxSteps) + " integrator steps";
                     break;
@@ -286,10 +413,10 @@ StepResult StepSimulator::simulateFrom(const SimTK::State& initial, double durat
                     r.reason = "wall-time cap of " + std::to_string(settings_.maxWallSeconds) + " s";
                     break;
                 }
-                if (!check(integ->getState())) break;
+                if (!check(integ->state())) break;
             }
             if (r.status != StepStatus::Ok) break;
-            const SimTK::State& st = integ->getState();
+            const SimTK::State& st = integ->state();
             sys.realize(st, SimTK::Stage::Dynamics);
             r.samples.emplace_back();
             record(st, detail, r.samples.back());
@@ -300,11 +427,11 @@ StepResult StepSimulator::simulateFrom(const SimTK::State& initial, double durat
         const auto nl = r.reason.find('\n');
         if (nl != std::string::npos) r.reason = r.reason.substr(0, nl);
     }
-    r.endTime = integ->getTime();
-    r.finalState = integ->getState();
-    r.integratorSteps = integ->getNumStepsTaken();
-    r.realizations = integ->getNumRealizations();
-    r.stepsAttempted = integ->getNumStepsAttempted();
+    r.endTime = integ->state().getTime();
+    r.finalState = integ->state();
+    r.integratorSteps = integ->steps();
+    r.realizations = integ->realizations();
+    r.stepsAttempted = integ->attempted();
     r.wallSeconds = std::chrono::duration<double>(Clock::now() - start).count();
     return r;
 }

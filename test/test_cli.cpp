@@ -120,7 +120,33 @@ TEST_F(Cli, UsageErrorsExitWithStatus2) {
     EXPECT_EQ(stride("simulate").status, 2);
     EXPECT_EQ(stride("simulate test/data/run_solution.yaml").status, 2);  // no -o
     EXPECT_EQ(stride("simulate test/data/run_solution.yaml -o " + dir_ + "/out --bogus").status, 2);
+    EXPECT_EQ(stride("simulate test/data/run_solution.yaml -o " + dir_ + "/out --integrator bogus").status, 2);
+    EXPECT_EQ(stride("bench --bogus").status, 2);
     EXPECT_EQ(stride("help").status, 0);
+}
+
+// ------------------------------------------------------------ stride bench
+
+// A short bench (one repeat, a looser reference): the table, then one JSON
+// object as the last line with the keys the speed issue names, and ratios
+// that say the default is faster than the RK-Merson baseline and accurate.
+TEST_F(Cli, BenchPrintsATableThenOneJsonLine) {
+    const CliResult r = stride("bench --repeat 1 --thread-runs 1 --reference-accuracy 1e-6 --json");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto lastLine = r.out.substr(r.out.rfind('{'));
+    for (const char* key : {"sim_seconds", "baseline_realtime_factor", "realtime_factor", "speedup_vs_baseline",
+                            "threads2_throughput_ratio", "max_angle_rms_error_deg", "max_grf_rms_error_bw",
+                            "speed_rel_error", "cot_rel_error"})
+        EXPECT_NE(lastLine.find(std::string("\"") + key + "\": "), std::string::npos) << key << " in " << lastLine;
+    EXPECT_EQ(lastLine.back(), '\n');
+    EXPECT_NE(r.out.find("baseline"), std::string::npos);
+    auto value = [&](const std::string& key) {
+        const auto p = lastLine.find("\"" + key + "\": ");
+        return std::stod(lastLine.substr(p + key.size() + 4));
+    };
+    EXPECT_GT(value("speedup_vs_baseline"), 3.0);
+    EXPECT_LT(value("max_angle_rms_error_deg"), 0.5);
+    EXPECT_LT(value("max_grf_rms_error_bw"), 0.02);
 }
 
 // ------------------------------------------------------------ stride simulate

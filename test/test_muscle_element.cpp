@@ -50,8 +50,11 @@ struct TwoPinRig {
 
         const auto vasDef = stride::testing::shippedMuscle("VAS");
         const auto gasDef = stride::testing::shippedMuscle("GAS");
-        const HillPathCoordinate kneeC{"knee_r", knee.getMobilizedBodyIndex(), 0, -1.0};
-        const HillPathCoordinate ankleC{"ankle_r", ankle.getMobilizedBodyIndex(), 0, 1.0};
+        // Two pins in tree order: the knee owns q0/u0, the ankle q1/u1.
+        const HillPathCoordinate kneeC{"knee_r", knee.getMobilizedBodyIndex(), 0, -1.0,
+                                       SimTK::QIndex(0), SimTK::UIndex(0)};
+        const HillPathCoordinate ankleC{"ankle_r", ankle.getMobilizedBodyIndex(), 0, 1.0,
+                                        SimTK::QIndex(1), SimTK::UIndex(1)};
         vas = add(new HillMuscle("VAS", "r", vasDef.pcsa, vasDef.parameters, vasDef.path, {kneeC},
                                  matter, fx, *controls, 0, 0.0));
         gas = add(new HillMuscle("GAS", "r", gasDef.pcsa, gasDef.parameters, gasDef.path,

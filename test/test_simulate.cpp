@@ -169,7 +169,15 @@ TEST(Simulate, LeftRightSwappedTwinGivesTheMirroredStep) {
             kv.second[k] = orig[(k + ControlValues::kNodes / 2) % ControlValues::kNodes];
     }
     const RunnerModel& m = sharedModel();
-    StepSimulator sim(m, settingsFor(m, {}));
+    // RK-Merson at 1e-3, whose tiny stability-limited steps make its error far
+    // smaller than these tolerances: the law is the model's symmetry. (With an
+    // adaptive integrator at a loose accuracy, round-off can make the twin take
+    // a different step sequence, and the two then differ by the integration
+    // error, about 6 N of GRF with ros2 at 2e-2.)
+    SimulateOptions merson;
+    merson.integrator = "rk_merson";
+    merson.accuracy = 1e-3;
+    StepSimulator sim(m, settingsFor(m, merson));
     const StepResult a = sim.simulate(s);
     const StepResult b = sim.simulate(twin);
     ASSERT_EQ(a.status, StepStatus::Ok) << a.reason;

@@ -1,0 +1,199 @@
+// `stride bench`: simulation speed as ratios against a baseline run in the same
+// process, and accuracy against a tight-tolerance reference.
+//
+//   baseline   RK-Merson at accuracy 1e-3 (Simbody's integrator, the spec's model)
+//   fast       the model file's own simulation settings (the default)
+//   reference  RK-Merson at 1e-8, once, for the errors
+//
+// Each timed run is one step of the solution with Detail::Cost, as an
+// optimization evaluates it (initial state, integration, samples). Baseline and
+// fast runs alternate so that a change in machine load hits both alike; the
+// median of the repeats is reported.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <sys/stat.h>
+
+#include "app/commands.h"
+#include "common/input_error.h"
+#include "simulate/compare.h"
+#include "simulate/run.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds(Clock::time_point since) {
+    return std::chrono::duration<double>(Clock::now() - since).count();
+}
+
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    const std::size_t n = v.size();
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+bool fileExists(const std::string& p) {
+    struct stat st {};
+    return ::stat(p.c_str(), &st) == 0;
+}
+
+// One configuration: its own model and simulator.
+struct BenchConfig {
+    std::string label;
+    std::unique_ptr<stride::RunnerModel> model;
+    std::unique_ptr<stride::StepSimulator> sim;
+    std::vector<double> wall;
+    stride::StepResult last;
+};
+
+BenchConfig makeConfig(const std::string& label, const stride::Solution& sol, const std::string& integrator,
+                  double accuracy) {
+    BenchConfig c;
+    c.label = label;
+    c.model = stride::RunnerModel::buildFromFile(sol.modelPath);
+    stride::SimulateOptions o;
+    o.integrator = integrator;
+    o.accuracy = accuracy;
+    c.sim = std::make_unique<stride::StepSimulator>(*c.model, stride::settingsFor(*c.model, o));
+    return c;
+}
+
+double timedRun(BenchConfig& c, const stride::Solution& sol) {
+    const auto t0 = Clock::now();
+    c.last = c.sim->simulate(sol, stride::Detail::Cost);
+    const double w = seconds(t0);
+    if (!c.last.ok())
+        throw std::runtime_error(c.label + " simulation ended with status " +
+                                 stride::statusName(c.last.status) + ": " + c.last.reason);
+    return w;
+}
+
+struct Analyzed {
+    stride::StrideTable table;
+    stride::Measures measures;
+};
+
+Analyzed analyze(const BenchConfig& c, const stride::Solution& sol) {
+    Analyzed a;
+    const bool full = c.sim->settings().fullStride;
+    a.table = stride::buildStrideTable(*c.model, c.last, sol.strideDuration, full);
+    a.measures = stride::computeMeasures(*c.model, c.last, sol.strideDuration, full, a.table, {});
+    return a;
+}
+
+// Throughput (simulations per second) of `threads` workers, each with its own
+// model, each running `runs` simulations.
+double throughput(const stride::Solution& sol, int threads, int runs, const std::string& integrator,
+                  double accuracy) {
+    std::vector<BenchConfig> configs;
+    for (int t = 0; t < threads; ++t) configs.push_back(makeConfig("worker", sol, integrator, accuracy));
+    const auto t0 = Clock::now();
+    std::vector<std::thread> pool;
+    for (int t = 0; t < threads; ++t)
+        pool.emplace_back([&, t] {
+            for (int k = 0; k < runs; ++k) configs[t].last = configs[t].sim->simulate(sol, stride::Detail::Cost);
+        });
+    for (auto& th : pool) th.join();
+    return threads * runs / seconds(t0);
+}
+
+}  // namespace
+
+int benchCommand(const std::vector<std::string>& args) {
+    std::string solutionFile;
+    int repeat = 5;
+    bool json = false;
+    double referenceAccuracy = 1e-8;
+    int threadRuns = 6;
+    std::string fastIntegrator;  // empty: the model file's
+    double fastAccuracy = 0;
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        const std::string& a = args[i];
+        auto value = [&]() -> std::string {
+            if (i + 1 >= args.size()) throw stride::InputError("", 0, a, "option needs a value");
+            return args[++i];
+        };
+        if (a == "--json") json = true;
+        else if (a == "--repeat") repeat = std::max(1, std::stoi(value()));
+        else if (a == "--reference-accuracy") referenceAccuracy = std::stod(value());
+        else if (a == "--thread-runs") threadRuns = std::max(1, std::stoi(value()));
+        else if (a == "--integrator") fastIntegrator = value();
+        else if (a == "--accuracy") fastAccuracy = std::stod(value());
+        else if (!a.empty() && a[0] == '-') throw stride::InputError("", 0, a, "unknown option");
+        else if (solutionFile.empty()) solutionFile = a;
+        else throw stride::InputError("", 0, a, "unexpected argument");
+    }
+    if (solutionFile.empty()) {
+        solutionFile = "models/runner2d_running.yaml";
+        if (!fileExists(solutionFile)) solutionFile = std::string(STRIDE_SOURCE_DIR) + "/" + solutionFile;
+    }
+    const stride::Solution sol = stride::Solution::loadFile(solutionFile);
+
+    BenchConfig baseline = makeConfig("baseline", sol, "rk_merson", 1e-3);
+    BenchConfig fast = makeConfig("fast", sol, fastIntegrator, fastAccuracy);
+    const stride::SimulationSettings& fs = fast.sim->settings();
+    std::printf("stride bench: %s\n", solutionFile.c_str());
+    std::printf("  baseline: rk_merson, accuracy 1e-3\n");
+    std::printf("  fast:     %s, accuracy %g (%s)\n", fs.integrator.c_str(), fs.accuracy,
+                fastIntegrator.empty() && fastAccuracy == 0 ? "the model file's settings" : "from the options");
+    std::printf("  reference for errors: rk_merson, accuracy %g\n", referenceAccuracy);
+    std::fflush(stdout);
+
+    timedRun(baseline, sol);  // warm-up (page faults, caches)
+    timedRun(fast, sol);
+    for (int k = 0; k < repeat; ++k) {
+        baseline.wall.push_back(timedRun(baseline, sol));
+        fast.wall.push_back(timedRun(fast, sol));
+    }
+    BenchConfig reference = makeConfig("reference", sol, "rk_merson", referenceAccuracy);
+    timedRun(reference, sol);
+
+    const Analyzed ref = analyze(reference, sol);
+    const Analyzed base = analyze(baseline, sol);
+    const Analyzed quick = analyze(fast, sol);
+    const stride::StrideDifference dBase = stride::compareStrides(base.table, base.measures, ref.table, ref.measures);
+    const stride::StrideDifference dFast = stride::compareStrides(quick.table, quick.measures, ref.table, ref.measures);
+
+    const double simSeconds = fast.last.endTime;
+    const double w0 = median(baseline.wall), w1 = median(fast.wall);
+    const double r0 = baseline.last.endTime / w0, r1 = simSeconds / w1;
+
+    const double one = throughput(sol, 1, threadRuns, fastIntegrator, fastAccuracy);
+    const double two = throughput(sol, 2, threadRuns, fastIntegrator, fastAccuracy);
+    const double threads2 = two / one;
+
+    std::printf("\n%-10s %10s %10s %9s %9s %12s %10s %10s %10s %10s\n", "config", "wall [ms]",
+                "realtime", "steps", "realiz.", "angle [deg]", "GRF [BW]", "speed", "CoT", "stride L");
+    auto row = [&](const BenchConfig& c, const stride::StrideDifference& d) {
+        std::printf("%-10s %10.2f %9.2fx %9ld %9ld %12.4f %10.4f %9.3f%% %9.3f%% %9.3f%%\n", c.label.c_str(),
+                    1000 * median(c.wall), c.last.endTime / median(c.wall), c.last.integratorSteps,
+                    c.last.realizations, d.maxAngleRmsDeg, d.maxGrfRmsBW, 100 * d.speedRelative,
+                    100 * d.cotRelative, 100 * d.strideLengthRelative);
+    };
+    row(baseline, dBase);
+    row(fast, dFast);
+    std::printf("%-10s %10.2f %9.2fx %9ld %9ld\n", "reference", 1000 * reference.last.wallSeconds,
+                reference.last.endTime / reference.last.wallSeconds, reference.last.integratorSteps,
+                reference.last.realizations);
+    std::printf("\nspeedup of fast over baseline: %.2fx; two threads: %.2fx the throughput of one "
+                "(%.2f vs %.2f simulations/s)\n",
+                r1 / r0, threads2, two, one);
+    std::printf("worst angle: %s (%.4f deg RMS), worst GRF: %s (%.4f BW RMS)\n", dFast.worstAngle.c_str(),
+                dFast.maxAngleRmsDeg, dFast.worstGrf.c_str(), dFast.maxGrfRmsBW);
+    if (json) {
+        std::printf("{\"sim_seconds\": %.6g, \"baseline_realtime_factor\": %.6g, \"realtime_factor\": %.6g, "
+                    "\"speedup_vs_baseline\": %.6g, \"threads2_throughput_ratio\": %.6g, "
+                    "\"max_angle_rms_error_deg\": %.6g, \"max_grf_rms_error_bw\": %.6g, "
+                    "\"speed_rel_error\": %.6g, \"cot_rel_error\": %.6g}\n",
+                    simSeconds, r0, r1, r1 / r0, threads2, dFast.maxAngleRmsDeg, dFast.maxGrfRmsBW,
+                    dFast.speedRelative, dFast.cotRelative);
+    }
+    return 0;
+}

@@ -1,0 +1,8 @@
+// Subcommands of `stride` that live in their own files.
+#pragma once
+#include <string>
+#include <vector>
+
+// stride bench [SOLUTION.yaml] [--repeat N] [--json] [--reference-accuracy A] [--thread-runs K]
+//              [--integrator NAME] [--accuracy A]  (the fast configuration; default: the model file's)
+int benchCommand(const std::vector<std::string>& args);

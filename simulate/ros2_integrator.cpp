@@ -1,0 +1,272 @@
+#include "simulate/ros2_integrator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace stride {
+
+namespace {
+// ROS2's gamma = 1 + 1/sqrt(2): L-stable with the exact Jacobian.
+const double kGamma = 1.0 + 1.0 / std::sqrt(2.0);
+// Steps between refreshes of the mass matrix in W.
+const int kMassMatrixInterval = 10;
+// LU with partial pivoting of a small dense matrix, in place (nu is about 11:
+// a library call would cost more in overhead than the arithmetic).
+void luFactor(DenseMatrix& a, std::vector<int>& pivot) {
+    const int n = a.rows();
+    pivot.resize(n);
+    for (int k = 0; k < n; ++k) {
+        int p = k;
+        for (int i = k + 1; i < n; ++i)
+            if (std::fabs(a(i, k)) > std::fabs(a(p, k))) p = i;
+        pivot[k] = p;
+        if (p != k)
+            for (int j = 0; j < n; ++j) std::swap(a(k, j), a(p, j));
+        const double d = a(k, k);
+        if (d == 0) continue;  // singular: the solve gives non-finite values, the step is rejected
+        for (int i = k + 1; i < n; ++i) {
+            const double l = a(i, k) / d;
+            a(i, k) = l;
+            if (l == 0) continue;
+            for (int j = k + 1; j < n; ++j) a(i, j) -= l * a(k, j);
+        }
+    }
+}
+
+void luSolve(const DenseMatrix& lu, const std::vector<int>& pivot, double* x) {
+    const int n = lu.rows();
+    for (int k = 0; k < n; ++k) {
+        if (pivot[k] != k) std::swap(x[k], x[pivot[k]]);
+        for (int i = k + 1; i < n; ++i) x[i] -= lu(i, k) * x[k];
+    }
+    for (int i = n - 1; i >= 0; --i) {
+        double s = x[i];
+        for (int j = i + 1; j < n; ++j) s -= lu(i, j) * x[j];
+        x[i] = s / lu(i, i);
+    }
+}
+
+}  // namespace
+
+void collectImplicitJacobians(const RunnerModel& model, const SimTK::State& s, ImplicitJacobians& j) {
+    j.resize(s.getNQ(), s.getNU(), s.getNZ());
+    for (const ImplicitTermsSource* e : model.implicitTerms()) e->addImplicitJacobians(s, model.matter(), j);
+}
+
+struct Ros2Integrator::Work {
+    int nq = 0, nu = 0, nz = 0, ny = 0;
+    bool qdotIsU = false;          // J_qu = I (pins and planar joints)
+    SimTK::Matrix simbodyM;        // calcM's output
+    DenseMatrix M;                 // mass matrix, refreshed every kMassMatrixInterval steps
+    int stepsSinceMassMatrix = 1 << 30;
+    ImplicitJacobians J;           // the elements' terms
+    DenseMatrix A;                 // see factor(); its LU after factor()
+    std::vector<int> pivot;
+    DenseMatrix EB, P;             // E B (nu x nz), E B F (nu x nq)
+    std::vector<double> B;         // (1 - g h D)^-1
+    std::vector<double> ku;
+    std::vector<double> y0, f0, k1, k2, y1, r, err;
+    double factoredH = -1;         // h of the current factorization
+    bool jacobianValid = false;    // J built at the current state
+};
+
+Ros2Integrator::Ros2Integrator(const RunnerModel& model, Options options)
+    : model_(model), opt_(options), w_(std::make_unique<Work>()) {}
+
+Ros2Integrator::~Ros2Integrator() = default;
+
+void Ros2Integrator::initialize(const SimTK::State& initial) {
+    state_ = initial;
+    Work& w = *w_;
+    w.nq = state_.getNQ();
+    w.nu = state_.getNU();
+    w.nz = state_.getNZ();
+    w.ny = state_.getNY();
+    w.M.resize(w.nu, w.nu);
+    w.stepsSinceMassMatrix = 1 << 30;
+    w.J.resize(w.nq, w.nu, w.nz);
+    w.A.resize(w.nu, w.nu);
+    w.EB.resize(w.nu, w.nz);
+    w.P.resize(w.nu, w.nq);
+    w.B.assign(w.nz, 0.0);
+    w.ku.assign(w.nu, 0.0);
+    for (auto* v : {&w.y0, &w.f0, &w.k1, &w.k2, &w.y1, &w.r, &w.err}) v->assign(w.ny, 0.0);
+    steps_ = attempted_ = realizations_ = 0;
+    h_ = std::min(opt_.maxStep, 1e-4);
+    realize();
+    // qdot = u holds for pins and planar joints; then dq/du is the identity.
+    w.qdotIsU = w.nq == w.nu;
+    for (int i = 0; w.qdotIsU && i < w.nq; ++i)
+        w.qdotIsU = std::fabs(state_.getQDot()[i] - state_.getU()[i]) <=
+                    1e-12 * (1 + std::fabs(state_.getU()[i]));
+    w.jacobianValid = false;
+}
+
+void Ros2Integrator::realize() {
+    model_.system().realize(state_, SimTK::Stage::Acceleration);
+    ++realizations_;
+}
+
+void Ros2Integrator::buildJacobian() {
+    Work& w = *w_;
+    const SimTK::SimbodyMatterSubsystem& matter = model_.matter();
+    // M changes slowly with the pose; a W-method tolerates the stale copy
+    // (it only makes J_uu = M^-1 C approximate), and calcM costs as much as
+    // a third of a realization.
+    if (++w.stepsSinceMassMatrix >= kMassMatrixInterval) {
+        matter.calcM(state_, w.simbodyM);
+        for (int i = 0; i < w.nu; ++i)
+            for (int j = 0; j < w.nu; ++j) w.M(i, j) = w.simbodyM(i, j);
+        w.stepsSinceMassMatrix = 0;
+    }
+    w.J.setZero();
+    if (opt_.useJacobian)
+        for (const ImplicitTermsSource* e : model_.implicitTerms())
+            e->addImplicitJacobians(state_, matter, w.J);
+    if (!w.qdotIsU) {  // without dq/du = I the position terms have no place in W
+        w.J.dQdq.setZero();
+        w.J.dzdotDq.setZero();
+    }
+    w.jacobianValid = true;
+    w.factoredH = -1;
+}
+
+// With W = I - g h J and J = [[0, I, 0], [M^-1 K, M^-1 C, M^-1 E], [F, 0, D]]
+// (K = dQ/dq, C = dQ/du, E = dQ/dz, F = dzdot/dq, D diagonal), eliminating
+// k_q = r_q + g h k_u and k_z = B (r_z + g h F k_q), B = (I - g h D)^-1, gives
+//   A k_u = M r_u + g h K r_q + g h E B r_z + (g h)^2 E B F r_q,
+//   A = M - g h C - (g h)^2 K - (g h)^3 E B F.
+void Ros2Integrator::factor(double h) {
+    Work& w = *w_;
+    if (w.factoredH == h) return;
+    const double gh = kGamma * h;
+    for (int z = 0; z < w.nz; ++z) w.B[z] = 1.0 / (1.0 - gh * w.J.dzdotDz[z]);
+    for (int i = 0; i < w.nu; ++i)
+        for (int z = 0; z < w.nz; ++z) w.EB(i, z) = w.J.dQdz(i, z) * w.B[z];
+    // P = E B F, summed over the z that couple (sparse: two per muscle).
+    w.P.setZero();
+    for (int z = 0; z < w.nz; ++z)
+        for (int i = 0; i < w.nu; ++i) {
+            const double eb = w.EB(i, z);
+            if (eb == 0) continue;
+            for (int k = 0; k < w.nq; ++k) w.P(i, k) += eb * w.J.dzdotDq(z, k);
+        }
+    for (int i = 0; i < w.nu; ++i)
+        for (int j = 0; j < w.nu; ++j) {
+            double a = w.M(i, j) - gh * w.J.dQdu(i, j);
+            if (w.qdotIsU) a -= gh * gh * w.J.dQdq(i, j) + gh * gh * gh * w.P(i, j);
+            w.A(i, j) = a;
+        }
+    luFactor(w.A, w.pivot);
+    w.factoredH = h;
+}
+
+void Ros2Integrator::solve(const double* r, double h, double* k) {
+    Work& w = *w_;
+    const double gh = kGamma * h;
+    const double* rq = r;
+    const double* ru = r + w.nq;
+    const double* rz = r + w.nq + w.nu;
+    for (int i = 0; i < w.nu; ++i) {
+        double s = 0;
+        const double* m = w.M.row(i);
+        for (int j = 0; j < w.nu; ++j) s += m[j] * ru[j];
+        double e = 0;
+        for (int z = 0; z < w.nz; ++z) e += w.EB(i, z) * rz[z];
+        s += gh * e;
+        if (w.qdotIsU) {
+            const double* kq = w.J.dQdq.row(i);
+            for (int j = 0; j < w.nq; ++j) s += (gh * kq[j] + gh * gh * w.P(i, j)) * rq[j];
+        }
+        w.ku[i] = s;
+    }
+    luSolve(w.A, w.pivot, w.ku.data());
+    for (int i = 0; i < w.nu; ++i) k[w.nq + i] = w.ku[i];
+    for (int i = 0; i < w.nq; ++i) k[i] = rq[i] + (w.qdotIsU ? gh * w.ku[i] : 0.0);
+    for (int z = 0; z < w.nz; ++z) {
+        double s = 0;
+        const double* f = w.J.dzdotDq.row(z);
+        for (int j = 0; j < w.nq; ++j) s += f[j] * k[j];
+        k[w.nq + w.nu + z] = w.B[z] * (rz[z] + gh * s);
+    }
+}
+
+double Ros2Integrator::errorNorm(const double* err, const double* y0, const double* y1) const {
+    const Work& w = *w_;
+    double worst = 0;
+    for (int i = 0; i < w.ny; ++i) {
+        double weight = 1.0;
+        if (i >= w.nq + w.nu)
+            weight = std::max({std::fabs(y0[i]), std::fabs(y1[i]), opt_.zFloor});
+        else if (i >= w.nq)
+            weight = opt_.speedScale;
+        const double e = std::fabs(err[i]) / (opt_.accuracy * weight);
+        if (!(e <= worst)) worst = e;  // NaN propagates as "worse"
+    }
+    return worst;
+}
+
+void Ros2Integrator::stepTo(double tEnd, int stepLimit) {
+    Work& w = *w_;
+    int taken = 0;
+    const double slack = 1e-13 * std::max(1.0, std::fabs(tEnd));
+    while (state_.getTime() < tEnd - slack && taken < stepLimit) {
+        const double t0 = state_.getTime();
+        double h = std::min({h_, opt_.maxStep, tEnd - t0});
+        // Do not leave a sliver: stretch the step to tEnd.
+        if (tEnd - t0 - h < 0.05 * h) h = tEnd - t0;
+        if (!w.jacobianValid) buildJacobian();
+        const SimTK::Vector& y = state_.getY();
+        const SimTK::Vector& ydot = state_.getYDot();
+        for (int i = 0; i < w.ny; ++i) {
+            w.y0[i] = y[i];
+            w.f0[i] = ydot[i];
+        }
+        bool accepted = false;
+        while (!accepted) {
+            if (h < opt_.minStep)
+                throw std::runtime_error("ROS2 step size fell below " + std::to_string(opt_.minStep) +
+                                         " s at t = " + std::to_string(t0));
+            ++attempted_;
+            factor(h);
+            solve(w.f0.data(), h, w.k1.data());
+            // Stage 2 at t0 + h, y0 + h k1.
+            SimTK::Vector& ys = state_.updY();
+            for (int i = 0; i < w.ny; ++i) ys[i] = w.y0[i] + h * w.k1[i];
+            const bool last = t0 + h >= tEnd - slack;
+            state_.setTime(last ? tEnd : t0 + h);
+            realize();
+            const SimTK::Vector& f1 = state_.getYDot();
+            for (int i = 0; i < w.ny; ++i) w.r[i] = f1[i] - 2.0 * w.k1[i];
+            solve(w.r.data(), h, w.k2.data());
+            for (int i = 0; i < w.ny; ++i) {
+                w.y1[i] = w.y0[i] + 1.5 * h * w.k1[i] + 0.5 * h * w.k2[i];
+                w.err[i] = 0.5 * h * (w.k1[i] + w.k2[i]);  // y1 minus the embedded Euler-type solution
+            }
+            const double norm = errorNorm(w.err.data(), w.y0.data(), w.y1.data());
+            if (norm <= 1.0) {
+                accepted = true;
+                SimTK::Vector& yn = state_.updY();
+                for (int i = 0; i < w.ny; ++i) yn[i] = w.y1[i];
+                state_.setTime(last ? tEnd : t0 + h);
+                realize();
+                w.jacobianValid = false;  // rebuilt at every step: a one-step-old J costs accuracy
+                ++steps_;
+                ++taken;
+                const double grow = norm > 0 ? 0.9 / std::sqrt(norm) : 2.0;
+                // Keep h_ when the step was cut short by tEnd.
+                if (h >= 0.99 * std::min(h_, opt_.maxStep) || grow < 1)
+                    h_ = h * std::min(2.0, std::max(0.2, grow));
+            } else {
+                const double shrink = std::isfinite(norm) ? 0.9 / std::sqrt(norm) : 0.25;
+                h *= std::max(0.2, std::min(0.9, shrink));
+                h_ = h;
+            }
+        }
+    }
+}
+
+}  // namespace stride

@@ -1,0 +1,290 @@
+// The linearly implicit integrator (simulate/ros2_integrator.h) and the
+// derivatives it is built from:
+// - each plain law's derivative equals its finite difference (contact law,
+//   activation ODE, path curvature);
+// - the blocks of the integrator's J equal the finite-difference Jacobian of the
+//   equations of motion of the whole runner (J_uu = dudot/du, J_uz, J_zq, the
+//   diagonal of J_zz), in stance, where contact makes them stiff;
+// - ROS2 is second order (halving h quarters the error) for the J it is given;
+// - the implicit terms are what make 1 ms steps stable: without them the same
+//   method with the same steps blows up;
+// - the shipped default meets the accuracy bars of the speed issue against a
+//   tight RK-Merson reference (0.5 deg, 0.02 BW, 0.5 %).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "contact/contact_law.h"
+#include "musclemodel/hill_physics.h"
+#include "musclemodel/muscle_path.h"
+#include "simulate/compare.h"
+#include "simulate/ros2_integrator.h"
+#include "simulate/run.h"
+#include "simulate/step.h"
+#include "synthetic_step.h"
+#include "test_muscle_support.h"
+
+using namespace stride;
+using namespace stride::testing;
+
+namespace {
+
+// The shipped running solution (it has stance, flight and both feet loaded).
+Solution runningSolution() { return Solution::loadFile(sourcePath("models/runner2d_running.yaml")); }
+
+// The state `t` seconds into the step of the running solution, from a tight RK-Merson run.
+SimTK::State stateAt(const RunnerModel& m, double t) {
+    StepSimulator sim(m, settingsFor(m, {}));
+    SimTK::State s;
+    std::string why;
+    EXPECT_EQ(sim.initialState(runningSolution(), s, why), StepStatus::Ok) << why;
+    SimTK::RungeKuttaMersonIntegrator integ(m.system());
+    integ.setAccuracy(1e-7);
+    integ.setFinalTime(t);
+    integ.initialize(s);
+    while (integ.getTime() < t - 1e-12) integ.stepTo(t);
+    SimTK::State out = integ.getState();
+    m.system().realize(out, SimTK::Stage::Acceleration);
+    return out;
+}
+
+// Central-difference Jacobian of ydot = (qdot, udot, zdot) at s.
+std::vector<std::vector<double>> finiteDifferenceJacobian(const RunnerModel& m, const SimTK::State& s) {
+    const int n = s.getNY();
+    std::vector<std::vector<double>> J(n, std::vector<double>(n));
+    SimTK::State a = s;
+    const SimTK::Vector y0 = s.getY();
+    for (int j = 0; j < n; ++j) {
+        const double h = 1e-7 * std::max(1.0, std::fabs(y0[j]));
+        a.updY() = y0;
+        a.updY()[j] += h;
+        m.system().realize(a, SimTK::Stage::Acceleration);
+        const SimTK::Vector fp = a.getYDot();
+        a.updY() = y0;
+        a.updY()[j] -= h;
+        m.system().realize(a, SimTK::Stage::Acceleration);
+        const SimTK::Vector fm = a.getYDot();
+        for (int i = 0; i < n; ++i) J[i][j] = (fp[i] - fm[i]) / (2 * h);
+    }
+    return J;
+}
+
+}  // namespace
+
+TEST(ContactLawJacobian, EqualsFiniteDifferences) {
+    ContactLawParameters law;
+    law.stiffness = 5e7;
+    law.exponent = 3;
+    law.damping = 0.85;
+    law.friction = 0.8;
+    law.frictionVelocity = 0.05;
+    for (const ContactPointKinematics p : {ContactPointKinematics{0.1, -0.004, 0.02, -0.3},
+                                           ContactPointKinematics{0.0, -0.010, -0.2, 0.5},
+                                           ContactPointKinematics{0.3, -0.002, 0.0, 0.0}}) {
+        const ContactPointJacobian j = contactPointJacobian(law, p);
+        auto force = [&](ContactPointKinematics k, int comp) {
+            const ContactPointForce f = contactPointForce(law, k);
+            return comp == 0 ? f.fx : f.fy;
+        };
+        for (int comp = 0; comp < 2; ++comp) {
+            const double h = 1e-7;
+            auto d = [&](double ContactPointKinematics::*v) {
+                ContactPointKinematics a = p, b = p;
+                a.*v += h;
+                b.*v -= h;
+                return (force(a, comp) - force(b, comp)) / (2 * h);
+            };
+            const double scale = 1e-6 * std::max(1.0, std::fabs(d(&ContactPointKinematics::y)));
+            EXPECT_NEAR(j.dPosition[comp][0], d(&ContactPointKinematics::x), scale);
+            EXPECT_NEAR(j.dPosition[comp][1], d(&ContactPointKinematics::y), scale);
+            EXPECT_NEAR(j.dVelocity[comp][0], d(&ContactPointKinematics::xdot), scale);
+            EXPECT_NEAR(j.dVelocity[comp][1], d(&ContactPointKinematics::ydot), scale);
+        }
+    }
+    // Out of contact: no force, no derivative.
+    const ContactPointJacobian free = contactPointJacobian(law, {0, 0.01, 1, -1});
+    EXPECT_EQ(free.dPosition[1][1], 0.0);
+    EXPECT_EQ(free.dVelocity[0][0], 0.0);
+}
+
+TEST(MuscleJacobians, ActivationSlopeAndPathCurvatureEqualFiniteDifferences) {
+    const auto def = shippedMuscle("GAS");
+    for (double u : {0.0, 0.3, 1.0}) {
+        const double a = 0.2, h = 1e-6;
+        const double fd = (hill::activationRate(def.parameters, u, a + h) -
+                           hill::activationRate(def.parameters, u, a - h)) / (2 * h);
+        EXPECT_NEAR(hill::activationRateSlope(def.parameters, u), fd, 1e-6);
+    }
+    const hill::MusclePathPolynomial& path = def.path;  // two joints: knee and ankle
+    ASSERT_EQ(path.numCoordinates(), 2);
+    double H[2][2];
+    path.hessian(H);
+    const double t[2] = {0.4, -0.1}, h = 1e-5;
+    for (int k = 0; k < 2; ++k) {
+        double tp[2] = {t[0], t[1]}, tm[2] = {t[0], t[1]}, gp[2], gm[2];
+        tp[k] += h;
+        tm[k] -= h;
+        path.lengthAndGradient(tp, gp);
+        path.lengthAndGradient(tm, gm);
+        for (int j = 0; j < 2; ++j) EXPECT_NEAR(H[j][k], (gp[j] - gm[j]) / (2 * h), 1e-8);
+    }
+}
+
+// The integrator's J against the finite-difference Jacobian of the whole
+// runner in stance (right foot loaded), block by block.
+TEST(Ros2Jacobian, BlocksEqualTheFiniteDifferenceJacobianOfTheRunner) {
+    const RunnerModel& m = sharedModel();
+    const SimTK::State s = stateAt(m, 0.05);
+    ASSERT_GT(m.foot("r")->force(s)[1], 0.5 * m.bodyWeight());
+    const int nq = s.getNQ(), nu = s.getNU(), nz = s.getNZ();
+    ImplicitJacobians j;
+    collectImplicitJacobians(m, s, j);
+    SimTK::Matrix M;
+    m.matter().calcM(s, M);
+    const SimTK::Matrix Minv = M.invert();
+    const auto fd = finiteDifferenceJacobian(m, s);
+
+    // J_uu = M^-1 dQ/du: every velocity-dependent force is described (damping,
+    // contact damping and friction); only the small gyroscopic terms are not.
+    double maxUU = 0;
+    for (int i = 0; i < nu; ++i)
+        for (int k = 0; k < nu; ++k) maxUU = std::max(maxUU, std::fabs(fd[nq + i][nq + k]));
+    ASSERT_GT(maxUU, 5e3);  // stiff: the reason for the implicit method
+    for (int i = 0; i < nu; ++i)
+        for (int k = 0; k < nu; ++k) {
+            double v = 0;
+            for (int l = 0; l < nu; ++l) v += Minv(i, l) * j.dQdu(l, k);
+            EXPECT_NEAR(v, fd[nq + i][nq + k], 0.01 * maxUU) << "J_uu(" << i << "," << k << ")";
+        }
+    // J_uz = M^-1 dQ/dz: the tendon forces' dependence on L_CE (exact).
+    for (int i = 0; i < nu; ++i)
+        for (int z = 0; z < nz; ++z) {
+            double v = 0;
+            for (int l = 0; l < nu; ++l) v += Minv(i, l) * j.dQdz(l, z);
+            const double ref = fd[nq + i][nq + nu + z];
+            EXPECT_NEAR(v, ref, 1e-4 * std::max(1.0, std::fabs(ref)) + 1e-3) << "J_uz(" << i << "," << z << ")";
+        }
+    // J_zq: dL_CE/dt through L_MT(q); J_zz: the diagonal.
+    for (int z = 0; z < nz; ++z) {
+        for (int k = 0; k < nq; ++k) {
+            const double ref = fd[nq + nu + z][k];
+            EXPECT_NEAR(j.dzdotDq(z, k), ref, 1e-4 * std::max(1.0, std::fabs(ref))) << "J_zq(" << z << "," << k << ")";
+        }
+        const double ref = fd[nq + nu + z][nq + nu + z];
+        EXPECT_NEAR(j.dzdotDz[z], ref, 1e-4 * std::max(1.0, std::fabs(ref))) << "J_zz(" << z << ")";
+    }
+}
+
+namespace {
+
+// Max |q - q_ref| after integrating [0, T] with fixed steps h.
+double fixedStepError(const RunnerModel& m, const SimTK::State& s0, const SimTK::Vector& yRef, double T,
+                      double h, bool useJacobian, bool* failed = nullptr) {
+    Ros2Integrator::Options o;
+    o.accuracy = 1e10;  // accept every step: fixed steps of h
+    o.maxStep = h;
+    o.useJacobian = useJacobian;
+    Ros2Integrator integ(m, o);
+    integ.initialize(s0);
+    double err = 0;
+    try {
+        for (int k = 1; k <= static_cast<int>(std::lround(T / h)); ++k) integ.stepTo(k * h);
+        const SimTK::Vector& y = integ.state().getY();
+        for (int i = 0; i < s0.getNQ(); ++i) err = std::max(err, std::fabs(y[i] - yRef[i]));
+        if (!std::isfinite(err)) err = INFINITY;
+    } catch (const std::exception&) {
+        err = INFINITY;
+    }
+    if (failed) *failed = !std::isfinite(err);
+    return err;
+}
+
+}  // namespace
+
+TEST(Ros2Integrator, SecondOrderAndStableAtMillisecondStepsOnlyWithItsImplicitTerms) {
+    const RunnerModel& m = sharedModel();
+    StepSimulator sim(m, settingsFor(m, {}));
+    SimTK::State s0;
+    std::string why;
+    ASSERT_EQ(sim.initialState(runningSolution(), s0, why), StepStatus::Ok) << why;
+    const double T = 0.02;  // heel-strike into stance
+    SimTK::RungeKuttaMersonIntegrator ref(m.system());
+    ref.setAccuracy(1e-10);
+    ref.setFinalTime(T);
+    ref.initialize(s0);
+    while (ref.getTime() < T - 1e-12) ref.stepTo(T);
+    const SimTK::Vector yRef = ref.getState().getY();
+
+    // Order 2: with steps that resolve the fastest modes (h |lambda| < 1),
+    // halving h divides the error by about 4. At 1 ms the stiff modes have
+    // h |lambda| ~ 10-30 and the observed order drops towards 1 (the usual
+    // order reduction of Rosenbrock methods), but the error stays small.
+    const double e1 = fixedStepError(m, s0, yRef, T, 1e-3, true);
+    const double f1 = fixedStepError(m, s0, yRef, T, 2e-5, true);
+    const double f2 = fixedStepError(m, s0, yRef, T, 1e-5, true);
+    EXPECT_LT(e1, 1e-2);  // rad or m, after 20 steps of stance
+    EXPECT_GT(f1 / f2, 3.0) << f1 << " " << f2;
+    EXPECT_LT(f1 / f2, 5.0) << f1 << " " << f2;
+    // The same two-stage method with J = 0 (Heun's) at 1 ms: the contact and
+    // MTP damping modes (1e4 1/s) are far outside its stability region.
+    bool explicitFailed = false;
+    const double eExplicit = fixedStepError(m, s0, yRef, T, 1e-3, false, &explicitFailed);
+    EXPECT_TRUE(explicitFailed || eExplicit > 100 * e1) << eExplicit << " vs " << e1;
+}
+
+// The speed issue's accuracy bars, on the shipped solution with the model
+// file's default (ros2), against RK-Merson at 1e-7.
+TEST(Ros2Integrator, ShippedDefaultMeetsTheAccuracyBarsAgainstATightReference) {
+    const RunnerModel& m = sharedModel();
+    const Solution sol = runningSolution();
+    const SimulationSettings fast = settingsFor(m, {});
+    ASSERT_EQ(fast.integrator, "ros2");
+    SimulateOptions tight;
+    tight.integrator = "rk_merson";
+    tight.accuracy = 1e-7;
+    StepSimulator a(m, fast), b(m, settingsFor(m, tight));
+    const StepResult ra = a.simulate(sol), rb = b.simulate(sol);
+    ASSERT_TRUE(ra.ok()) << ra.reason;
+    ASSERT_TRUE(rb.ok()) << rb.reason;
+    const StrideTable ta = buildStrideTable(m, ra, sol.strideDuration, false);
+    const StrideTable tb = buildStrideTable(m, rb, sol.strideDuration, false);
+    const Measures ma = computeMeasures(m, ra, sol.strideDuration, false, ta, {});
+    const Measures mb = computeMeasures(m, rb, sol.strideDuration, false, tb, {});
+    const StrideDifference d = compareStrides(ta, ma, tb, mb);
+    EXPECT_LT(d.maxAngleRmsDeg, 0.5) << d.worstAngle;
+    EXPECT_LT(d.maxGrfRmsBW, 0.02) << d.worstGrf;
+    EXPECT_LT(d.speedRelative, 0.005);
+    EXPECT_LT(d.strideLengthRelative, 0.005);
+    EXPECT_LT(d.cotRelative, 0.005);
+    // And it is the cheaper one: fewer derivative evaluations by far.
+    EXPECT_LT(4 * ra.realizations, rb.realizations);
+}
+
+TEST(CompareStrides, IdenticalIsZeroAndAnOffsetIsItsRms) {
+    StrideTable t;
+    t.pct = {0, 50, 100};
+    t.add("knee_flexion_r_deg", {10, 20, 30});
+    t.add("GRF_y_r_bw", {0, 2, 0});
+    Measures m;
+    m.speed = 3;
+    m.strideLength = 2.4;
+    m.costOfTransport = 4;
+    StrideDifference d = compareStrides(t, m, t, m);
+    EXPECT_EQ(d.maxAngleRmsDeg, 0);
+    EXPECT_EQ(d.maxGrfRmsBW, 0);
+    StrideTable u = t;
+    u.columns[0] = {11, 21, 31};      // +1 deg everywhere: RMS 1
+    u.columns[1] = {0, 2.3, 0};       // one point off by 0.3: RMS 0.3/sqrt(3)
+    Measures n = m;
+    n.speed = 3.03;
+    d = compareStrides(u, n, t, m);
+    EXPECT_NEAR(d.maxAngleRmsDeg, 1.0, 1e-12);
+    EXPECT_EQ(d.worstAngle, "knee_flexion_r_deg");
+    EXPECT_NEAR(d.maxGrfRmsBW, 0.3 / std::sqrt(3.0), 1e-12);
+    EXPECT_NEAR(d.speedRelative, 0.01, 1e-12);
+    StrideTable other = t;
+    other.names[0] = "hip_flexion_r_deg";
+    EXPECT_THROW(compareStrides(other, m, t, m), std::invalid_argument);
+}
