@@ -31,6 +31,9 @@ option(STRIDE_BUILD_TESTS "Build the test suite" ON)
 # and objective types into the same registries as the stride command.
 option(BUILD_SHARED_LIBS "Build stride's libraries as shared libraries" ON)
 set(CMAKE_BUILD_RPATH_USE_ORIGIN ON)
+# Installed: bin/stride finds lib/, the libraries find each other; any prefix.
+include(GNUInstallDirs)
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR};$ORIGIN")
 
 # Every module is a library of its own with one job; data flows
 # model file -> System -> simulation -> measures -> objective -> optimizer.
@@ -43,6 +46,45 @@ add_subdirectory(analysis)    # measures of a simulated stride (plain functions)
 add_subdirectory(simulate)    # controls -> one step -> stride -> measures -> files
 add_subdirectory(optimize)    # problems, objectives, penalties, optimizers, evaluators
 add_subdirectory(app)         # the `stride` command
+
+# --- install: libraries, headers, the `stride` command, the shipped models and
+# the CMake package (find_package(stride); docs/extending.md) ---
+# stride::stride links every library; stride::stride_<module> one of them.
+add_library(stride_libraries INTERFACE)
+set_target_properties(stride_libraries PROPERTIES EXPORT_NAME stride)
+target_link_libraries(stride_libraries INTERFACE stride_optimize stride_optimizers stride_simulate
+  stride_analysis stride_model stride_muscle_physics stride_contact_physics stride_passive_physics
+  stride_common)
+set_target_properties(stride PROPERTIES EXPORT_NAME cli)  # stride::cli, the command
+
+set(STRIDE_INSTALL_INCLUDEDIR ${CMAKE_INSTALL_INCLUDEDIR}/stride)
+set(STRIDE_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/stride)
+set(STRIDE_INSTALL_MODELDIR ${CMAKE_INSTALL_DATADIR}/stride/models)
+install(TARGETS stride_common stride_model stride_muscle_physics stride_contact_physics
+                stride_passive_physics stride_analysis stride_simulate stride_optimizers
+                stride_optimize stride_libraries stride
+  EXPORT strideTargets
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  INCLUDES DESTINATION ${STRIDE_INSTALL_INCLUDEDIR})
+# Headers keep their module folders under include/stride, so that
+# `#include "model/build_context.h"` reads the same in and out of the tree.
+foreach(module common model musclemodel contact passive analysis simulate optimize)
+  install(DIRECTORY ${module}/ DESTINATION ${STRIDE_INSTALL_INCLUDEDIR}/${module}
+          FILES_MATCHING PATTERN "*.h" PATTERN "objectives" EXCLUDE)
+endforeach()
+install(DIRECTORY models/ DESTINATION ${STRIDE_INSTALL_MODELDIR} FILES_MATCHING PATTERN "*.yaml")
+install(EXPORT strideTargets NAMESPACE stride:: DESTINATION ${STRIDE_INSTALL_CMAKEDIR})
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/strideConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/strideConfig.cmake
+  INSTALL_DESTINATION ${STRIDE_INSTALL_CMAKEDIR}
+  PATH_VARS STRIDE_INSTALL_MODELDIR STRIDE_INSTALL_INCLUDEDIR)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/strideConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/strideConfig.cmake ${PROJECT_BINARY_DIR}/strideConfigVersion.cmake
+  DESTINATION ${STRIDE_INSTALL_CMAKEDIR})
 
 if(STRIDE_BUILD_TESTS)
   enable_testing()

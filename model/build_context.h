@@ -2,6 +2,7 @@
 // file: the subsystems, the named bodies and coordinates, the controls, and
 // the model it registers its reporting objects with.
 #pragma once
+#include "model/simbody_build_check.h"
 #include <Simbody.h>
 
 #include <map>

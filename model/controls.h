@@ -2,6 +2,7 @@
 // stiffness and stride duration. They live in the State as one discrete
 // variable (Stage::Instance), so one System serves many candidates.
 #pragma once
+#include "model/simbody_build_check.h"
 #include <Simbody.h>
 
 #include <vector>

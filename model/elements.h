@@ -2,6 +2,7 @@
 // objectives read the model's muscles and feet, whatever element type
 // implements them (model/ does not depend on musclemodel/ or contact/).
 #pragma once
+#include "model/simbody_build_check.h"
 #include <Simbody.h>
 
 #include <string>

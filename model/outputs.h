@@ -2,6 +2,7 @@
 // simulation into outputs.sto. Values are read from a State realized to
 // Stage::Dynamics (the element computes them in calcForce and caches them).
 #pragma once
+#include "model/simbody_build_check.h"
 #include <Simbody.h>
 
 #include <string>

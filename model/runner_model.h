@@ -1,6 +1,7 @@
 // The runner model: a Simbody System built from a YAML model file.
 // Nothing numeric about the model lives in C++: every value comes from the file.
 #pragma once
+#include "model/simbody_build_check.h"
 #include <Simbody.h>
 
 #include <memory>
