@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "common/input_error.h"
+#include "common/plugins.h"
 #include "model/model_summary.h"
 #include "model/runner_model.h"
 #include "simulate/run.h"
@@ -28,6 +29,10 @@ const char* kUsage =
     "        [--budget EVALS] [--seconds S] the simulation of the best solution\n"
     "  stride help                          this text\n"
     "\n"
+    "Plugins (shared libraries with more force elements and objectives) are named\n"
+    "by a `plugins:` list in the model or experiment file, or by STRIDE_PLUGIN_PATH\n"
+    "(colon-separated libraries or directories; docs/extending.md).\n"
+    "\n"
     "Exit status: 0 done, 1 failure while running, 2 bad input (the message names\n"
     "the file, the line and the key).\n";
 
@@ -38,6 +43,7 @@ int modelCheck(const std::vector<std::string>& args) {
     }
     auto model = stride::RunnerModel::buildFromFile(args[0]);
     stride::printModelSummary(*model, std::cout);
+    for (const auto& p : stride::loadedPlugins()) std::cout << "plugin: " << p << "\n";
     std::cout << "model check: ok\n";
     return 0;
 }

@@ -4,6 +4,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "common/plugins.h"
 #include "model/builtin_elements.h"
 
 namespace stride {
@@ -61,6 +62,10 @@ void runFactory(const Config& element, const std::string& kind, BuildContext& ct
 
 std::unique_ptr<RunnerModel> RunnerModel::build(const Config& root) {
     registerBuiltinElements();
+    // Plugins register their element types; built-ins first, so a plugin's
+    // type of the same name replaces the built-in one (the last registration wins).
+    loadEnvironmentPlugins();
+    loadPlugins(root);
     std::unique_ptr<RunnerModel> m(new RunnerModel());
     m->config_ = root;
     m->file_ = root.file();

@@ -5,6 +5,8 @@
 
 #include <fstream>
 
+#include "common/plugins.h"
+#include "model/builtin_elements.h"
 #include "model/runner_model.h"
 #include "optimize/cost_term.h"
 
@@ -21,6 +23,11 @@ std::vector<std::string> muscleNames(const YAML::Node& root) {
 
 YAML::Node applyModelChanges(const Config& modelFile, const Config& changes) {
     YAML::Node root = YAML::Clone(modelFile.node());
+    // The changed model is written elsewhere (DIR/model.yaml): its plugin
+    // paths, relative to the original file, become absolute.
+    if (modelFile.has("plugins") && modelFile["plugins"].isSequence())
+        for (std::size_t i = 0; i < modelFile["plugins"].size(); ++i)
+            root["plugins"][i] = pluginPath(modelFile["plugins"].at(i));
     if (!changes.isSequence()) changes.fail("expected a list of changes");
     const auto names = muscleNames(root);
     for (std::size_t i = 0; i < changes.size(); ++i) {
@@ -77,9 +84,15 @@ YAML::Node applyModelChanges(const Config& modelFile, const Config& changes) {
 
 Experiment Experiment::loadFile(const std::string& path) {
     const Config c = Config::loadFile(path);
-    c.allowOnly({"name", "description", "model", "model_changes", "start", "start_excitations",
-                 "reference", "variables", "cost", "failure", "simulation", "optimizer", "budget",
-                 "seed", "checkpoint"});
+    c.allowOnly({"name", "description", "plugins", "model", "model_changes", "start",
+                 "start_excitations", "reference", "variables", "cost", "failure", "simulation",
+                 "optimizer", "budget", "seed", "checkpoint"});
+    // Built-in types first, so that a plugin's type of the same name replaces
+    // the built-in one; then the plugins, before any model or term is made.
+    registerBuiltinElements();
+    registerBuiltinCostTerms();
+    loadEnvironmentPlugins();
+    loadPlugins(c);
     Experiment e;
     e.file = path;
     e.name = c.string("name", "experiment");

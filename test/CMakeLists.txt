@@ -44,3 +44,12 @@ stride_test(test_optimize_job SOURCES test_optimize_job.cpp LIBS stride_optimize
 stride_test(test_cli SOURCES test_cli.cpp)
 target_compile_definitions(test_cli PRIVATE STRIDE_EXE="$<TARGET_FILE:stride>")
 add_dependencies(test_cli stride)
+
+# --- plugins and the installed package (docs/extending.md) ---
+# A plugin built in the tree, loaded by the tests at run time.
+add_library(stride_test_plugin MODULE plugin_fixture.cpp)
+target_link_libraries(stride_test_plugin PRIVATE stride_model)
+stride_test(test_plugins SOURCES test_plugins.cpp LIBS stride_optimize)
+target_compile_definitions(test_plugins PRIVATE STRIDE_TEST_PLUGIN="$<TARGET_FILE:stride_test_plugin>"
+                                                STRIDE_EXE="$<TARGET_FILE:stride>")
+add_dependencies(test_plugins stride_test_plugin stride)
