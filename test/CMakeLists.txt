@@ -53,3 +53,10 @@ stride_test(test_plugins SOURCES test_plugins.cpp LIBS stride_optimize)
 target_compile_definitions(test_plugins PRIVATE STRIDE_TEST_PLUGIN="$<TARGET_FILE:stride_test_plugin>"
                                                 STRIDE_EXE="$<TARGET_FILE:stride>")
 add_dependencies(test_plugins stride_test_plugin stride)
+# Install this build into a temporary prefix, build examples/plugin against
+# the package and run the installed `stride` on a model and an experiment that
+# use its element and objective (about a minute, mostly compiling the plugin).
+add_test(NAME install_plugin
+  COMMAND bash ${PROJECT_SOURCE_DIR}/test/install_plugin_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CXX_COMPILER} "${CMAKE_CXX_COMPILER_LAUNCHER}")
+set_tests_properties(install_plugin PROPERTIES TIMEOUT 600)

@@ -1,7 +1,8 @@
 // A user-defined force element, written and registered outside the core, then
 // built from YAML: a linear rotational spring at each ankle (a passive ankle
-// exoskeleton), M = -k (theta - theta0) on the dorsiflexion angle. This is the
-// documented example of README "Extending": one small class, one registration.
+// exoskeleton), M = -k (theta - theta0) on the dorsiflexion angle: one small
+// class, one registration. The same element as a plugin built out of the tree
+// is examples/plugin (docs/extending.md).
 #include <gtest/gtest.h>
 
 #include "model/build_context.h"
