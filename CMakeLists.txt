@@ -42,6 +42,7 @@ add_subdirectory(passive)     # passive joint torques, damping, MTP spring, arm 
 add_subdirectory(analysis)    # measures of a simulated stride (plain functions)
 add_subdirectory(simulate)    # controls -> one step -> stride -> measures -> files
 add_subdirectory(optimize)    # problems, objectives, penalties, optimizers, evaluators
+add_subdirectory(stability)   # step-to-step map, Floquet multipliers, return maps
 add_subdirectory(app)         # the `stride` command
 
 if(STRIDE_BUILD_TESTS)

@@ -1,2 +1,2 @@
 add_executable(stride main.cpp)
-target_link_libraries(stride PRIVATE stride_optimize stride_simulate stride_model stride_common)
+target_link_libraries(stride PRIVATE stride_optimize stride_stability stride_simulate stride_model stride_common)

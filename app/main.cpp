@@ -11,6 +11,7 @@
 #include "model/runner_model.h"
 #include "simulate/run.h"
 #include "optimize/optimize_job.h"
+#include "stability/stability_job.h"
 #include "common/atomic_file.h"
 
 namespace {
@@ -26,6 +27,10 @@ const char* kUsage =
     "  stride optimize EXPERIMENT.yaml -o DIR optimize the controls of an experiment;\n"
     "        [--threads N] [--resume]       writes best.yaml, history.csv, checkpoint and\n"
     "        [--budget EVALS] [--seconds S] the simulation of the best solution\n"
+    "  stride stability SOLUTION.yaml -o DIR Floquet multipliers of the step-to-step map\n"
+    "        [--threads N] [--states all|mechanical] at heel-strike; CoM-height return map\n"
+    "        [--perturb SIZE[,SIZE...]] [--perturb-variable NAME] [--steps N]\n"
+    "        [--fd-step REL] [--accuracy A] [--integrator NAME] [--no-figures]\n"
     "  stride help                          this text\n"
     "\n"
     "Exit status: 0 done, 1 failure while running, 2 bad input (the message names\n"
@@ -105,6 +110,15 @@ int optimize(const std::vector<std::string>& args) {
     return stride::runOptimizeJob(o);
 }
 
+int stability(const std::vector<std::string>& args) {
+    const stride::stability::StabilityOptions o = stride::stability::parseStabilityArguments(args);
+    if (o.solutionFile.empty() || o.outDir.empty()) {
+        std::cerr << stride::stability::kStabilityUsage;
+        return 2;
+    }
+    return stride::stability::runStability(o);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -124,6 +138,7 @@ int main(int argc, char** argv) {
         }
         if (cmd == "simulate") return simulate({args.begin() + 1, args.end()});
         if (cmd == "optimize") return optimize({args.begin() + 1, args.end()});
+        if (cmd == "stability") return stability({args.begin() + 1, args.end()});
         std::cerr << "stride: unknown command '" << cmd << "'\n\n" << kUsage;
         return 2;
     } catch (const stride::InputError& e) {

@@ -40,6 +40,10 @@ stride_test(test_optimizers SOURCES test_optimizers.cpp LIBS stride_optimizers)
 stride_test(test_objectives SOURCES test_objectives.cpp LIBS stride_optimize)
 stride_test(test_optimize_job SOURCES test_optimize_job.cpp LIBS stride_optimize)
 
+# --- stability ---
+stride_test(test_stability SOURCES test_stability.cpp LIBS stride_stability)
+stride_test(test_stability_runner SOURCES test_stability_runner.cpp LIBS stride_stability)
+
 # --- app (command-line) ---
 stride_test(test_cli SOURCES test_cli.cpp)
 target_compile_definitions(test_cli PRIVATE STRIDE_EXE="$<TARGET_FILE:stride>")

@@ -216,3 +216,43 @@ TEST_F(Cli, OptimizeUnknownModelParameterInModelChanges) {
     const CliResult r = stride("optimize " + path + " -o " + dir_ + "/out --threads 1 --budget 2");
     expectBadInput(r, path, {lineOf(text, "model_changes:")}, "model_changes[0].set.vmaxx", "vmaxx");
 }
+
+// ------------------------------------------------------------ stride stability
+
+TEST_F(Cli, StabilityUsageAndOptionErrorsExitWithStatus2BeforeAnySimulation) {
+    const std::string out = dir_ + "/out";
+    EXPECT_EQ(stride("stability").status, 2);
+    EXPECT_EQ(stride("stability test/data/run_solution.yaml").status, 2);  // no -o
+    struct Case {
+        std::string options, key;
+    };
+    const std::vector<Case> cases = {
+        {"--perturb 0.1,abc", "--perturb"},
+        {"--perturb 0.1,", "--perturb"},
+        {"--steps -1", "--steps"},
+        {"--steps 2.5", "--steps"},
+        {"--threads many", "--threads"},
+        {"--states muscles", "--states"},
+        {"--fd-step 0", "--fd-step"},
+        {"--accuracy 2", "--accuracy"},
+        {"--integrator rk_nope", "integrator"},
+        {"--perturb-variable q.trunk_x", "--perturb-variable"},  // not a section variable (excluded)
+        {"--bogus", "--bogus"},
+    };
+    for (const auto& c : cases) {
+        const CliResult r = stride("stability test/data/run_solution.yaml -o " + out + " " + c.options);
+        EXPECT_EQ(r.status, 2) << c.options << ": " << r.err;
+        EXPECT_NE(r.err.find("key '" + c.key + "'"), std::string::npos) << c.options << ": " << r.err;
+        EXPECT_FALSE(fs::exists(out + "/summary.yaml")) << c.options;
+    }
+}
+
+TEST_F(Cli, StabilityBadSolutionNamesTheFileLineAndKey) {
+    EXPECT_EQ(stride("stability no_such_solution.yaml -o " + dir_ + "/out").status, 2);
+    const std::string text = replaced(solutionText(), "VAS: [0.398, 0.398, 0.385, 0.358",
+                                      "VAS: [0.398, 0.398, 0.385, 1.5");
+    const std::string path = write("solution.yaml", text);
+    const CliResult r = stride("stability " + path + " -o " + dir_ + "/out");
+    expectBadInput(r, path, {lineOf(text, "  VAS:")}, "excitations.VAS[3]", "1.5");
+    EXPECT_FALSE(fs::exists(dir_ + "/out/summary.yaml"));
+}
