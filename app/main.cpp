@@ -13,6 +13,7 @@
 #include "model/runner_model.h"
 #include "simulate/run.h"
 #include "optimize/optimize_job.h"
+#include "stability/stability_job.h"
 #include "common/atomic_file.h"
 
 namespace {
@@ -30,6 +31,10 @@ const char* kUsage =
     "        [--budget EVALS] [--seconds S] the simulation of the best solution\n"
     "  stride bench [SOLUTION.yaml] [--json] simulation speed against the RK-Merson\n"
     "        [--repeat N]                   baseline, accuracy against a 1e-8 reference\n"
+    "  stride stability SOLUTION.yaml -o DIR Floquet multipliers of the step-to-step map\n"
+    "        [--threads N] [--states all|mechanical] at heel-strike; CoM-height return map\n"
+    "        [--perturb SIZE[,SIZE...]] [--perturb-variable NAME] [--steps N]\n"
+    "        [--fd-step REL] [--accuracy A] [--integrator NAME] [--no-figures]\n"
     "  stride help                          this text\n"
     "\n"
     "Plugins (shared libraries with more force elements and objectives) are named\n"
@@ -114,6 +119,15 @@ int optimize(const std::vector<std::string>& args) {
     return stride::runOptimizeJob(o);
 }
 
+int stability(const std::vector<std::string>& args) {
+    const stride::stability::StabilityOptions o = stride::stability::parseStabilityArguments(args);
+    if (o.solutionFile.empty() || o.outDir.empty()) {
+        std::cerr << stride::stability::kStabilityUsage;
+        return 2;
+    }
+    return stride::stability::runStability(o);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -134,6 +148,7 @@ int main(int argc, char** argv) {
         if (cmd == "simulate") return simulate({args.begin() + 1, args.end()});
         if (cmd == "optimize") return optimize({args.begin() + 1, args.end()});
         if (cmd == "bench") return benchCommand({args.begin() + 1, args.end()});
+        if (cmd == "stability") return stability({args.begin() + 1, args.end()});
         std::cerr << "stride: unknown command '" << cmd << "'\n\n" << kUsage;
         return 2;
     } catch (const stride::InputError& e) {
