@@ -80,23 +80,17 @@ void lerpInto(const std::vector<T>& a, const std::vector<T>& b, double w, std::v
     for (std::size_t i = 0; i < a.size() && i < b.size(); ++i) out[i] = (1 - w) * a[i] + w * b[i];
 }
 
-// The sample at time t between two recorded ones (a.t <= t <= b.t): cubic
-// Hermite for the coordinates (their derivatives are the speeds: qdot = u for
-// this tree), linear for everything else.
+// The sample at time t between two recorded ones (a.t <= t <= b.t), linear
+// in every quantity: the recorded steps are at most max_step (2 ms) apart, where
+// linear interpolation of q is within 1e-4 rad, and linear outputs of q (a
+// spring's moment) stay exactly consistent with the interpolated q.
 Sample interpolateSample(const Sample& a, const Sample& b, double t) {
     const double h = b.t - a.t;
     if (h <= 0) return a;
     const double w = (t - a.t) / h;
     Sample s;
     s.t = t;
-    const double w2 = w * w, w3 = w2 * w;
-    const double h00 = 2 * w3 - 3 * w2 + 1, h10 = w3 - 2 * w2 + w, h01 = -2 * w3 + 3 * w2, h11 = w3 - w2;
-    s.q.resize(a.q.size());
-    for (std::size_t i = 0; i < a.q.size(); ++i) {
-        const bool hermite = a.u.size() == a.q.size();
-        s.q[i] = hermite ? h00 * a.q[i] + h10 * h * a.u[i] + h01 * b.q[i] + h11 * h * b.u[i]
-                         : (1 - w) * a.q[i] + w * b.q[i];
-    }
+    lerpInto(a.q, b.q, w, s.q);
     lerpInto(a.u, b.u, w, s.u);
     s.comX = (1 - w) * a.comX + w * b.comX;
     s.comY = (1 - w) * a.comY + w * b.comY;

@@ -15,7 +15,10 @@ struct StabilityOptions {
     int threads = 0;                          // <= 0: one per hardware thread
     SectionStates states = SectionStates::All;
     double fdStep = 1e-3;                     // finite-difference step, in units of each variable's scale
-    std::string integrator;                   // empty: the model file's
+    // RK-Merson at 1e-5 by default: its tiny, stability-limited steps make the
+    // step map smooth in the perturbations (an adaptive ros2 run at a loose
+    // accuracy changes its step sequence with them, which shows as noise).
+    std::string integrator = "rk_merson";     // empty: the model file's
     double accuracy = 1e-5;                   // 0: the model file's (finite differences need a tight one)
     std::vector<double> perturbations = {-0.1, -0.05, 0.05, 0.1};  // sizes, in the perturbed variable's unit
     std::string perturbVariable = "u.trunk_y";
