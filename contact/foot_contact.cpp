@@ -55,24 +55,60 @@ void FootContactElement::calcForce(const SimTK::State& s,
     }
 }
 
+// The (x, y) rows of a point's station Jacobian. In this planar tree every
+// mobilizer is a pin about z or the planar joint (rotation about z, then x
+// and y along its parent frame), so a column is z x (P - O) for a rotation
+// about the mobilizer's origin O, or the translation axis: a few operations
+// per ancestor instead of Simbody's general calcStationJacobian. Any other
+// mobilizer falls back to that.
+void FootContactElement::pointJacobian(const SimTK::State& s, const SimTK::SimbodyMatterSubsystem& matter,
+                                       std::size_t i, std::vector<double>& jx, std::vector<double>& jy) const {
+    std::fill(jx.begin(), jx.end(), 0.0);
+    std::fill(jy.begin(), jy.end(), 0.0);
+    const Point& p = points_[i];
+    const SimTK::Vec3 P = p.body.findStationLocationInGround(s, p.station);
+    for (SimTK::MobilizedBody b = p.body; !b.isGround(); b = b.getParentMobilizedBody()) {
+        const int u0 = b.getFirstUIndex(s);
+        const bool pin = SimTK::MobilizedBody::Pin::isInstanceOf(b);
+        const bool planar = SimTK::MobilizedBody::Planar::isInstanceOf(b);
+        if (!pin && !planar) {
+            SimTK::RowVector_<SimTK::Vec3> js;
+            matter.calcStationJacobian(s, p.body.getMobilizedBodyIndex(), p.station, js);
+            for (int a = 0; a < static_cast<int>(jx.size()); ++a) {
+                jx[a] = js[a][0];
+                jy[a] = js[a][1];
+            }
+            return;
+        }
+        // The mobilizer's frame M: origin and z axis in ground.
+        const SimTK::Transform X_GM = b.getBodyTransform(s) * b.getOutboardFrame(s);
+        const SimTK::Vec3 r = P - X_GM.p();
+        const SimTK::Vec3 z = X_GM.R().z();
+        const SimTK::Vec3 v = SimTK::cross(z, r);  // per unit rotation rate
+        jx[u0] += v[0];
+        jy[u0] += v[1];
+        if (planar) {  // translations along the parent's inboard frame F
+            const SimTK::Transform X_GF = b.getParentMobilizedBody().getBodyTransform(s) * b.getInboardFrame(s);
+            jx[u0 + 1] += X_GF.R().x()[0];
+            jy[u0 + 1] += X_GF.R().x()[1];
+            jx[u0 + 2] += X_GF.R().y()[0];
+            jy[u0 + 2] += X_GF.R().y()[1];
+        }
+    }
+}
+
 void FootContactElement::addImplicitJacobians(const SimTK::State& s,
                                               const SimTK::SimbodyMatterSubsystem& matter,
                                               ImplicitJacobians& jac) const {
     const FootContactForces& f = forces(s);
     const auto& kinematics =
         SimTK::Value<Cache>::downcast(s.getCacheEntry(forceSubsystem_, cacheIndex_)).get().kinematics;
-    SimTK::RowVector_<SimTK::Vec3> js;
     const int nu = s.getNU();
     std::vector<double> jx(nu), jy(nu);
     for (std::size_t i = 0; i < points_.size(); ++i) {
         if (f.points[i].fy <= 0) continue;
         const ContactPointJacobian d = contactPointJacobian(law_, kinematics[i]);
-        matter.calcStationJacobian(s, points_[i].body.getMobilizedBodyIndex(), points_[i].station, js);
-        for (int a = 0; a < nu; ++a) {
-            const SimTK::Vec3& c = js[a];
-            jx[a] = c[0];
-            jy[a] = c[1];
-        }
+        pointJacobian(s, matter, i, jx, jy);
         // Q += J^T F: dQ/du = J^T (dF/dv) J, and with qdot = u for this tree
         // of pins and a planar joint, dQ/dq = J^T (dF/dp) J.
         for (int a = 0; a < nu; ++a) {

@@ -68,6 +68,9 @@ private:
         FootContactForces forces;
     };
 
+    void pointJacobian(const SimTK::State& s, const SimTK::SimbodyMatterSubsystem& matter, std::size_t i,
+                       std::vector<double>& jx, std::vector<double>& jy) const;
+
     SimTK::SubsystemIndex forceSubsystem_;
     std::string side_, name_;
     ContactLawParameters law_;
