@@ -1,0 +1,24 @@
+# The quickstart (the README's first command): a MinAct optimization of running
+# from the shipped tracking solution (models/runner2d_running.yaml), with the
+# periodicity and passive-moment penalties and the stride duration free (191
+# decision variables, as Miller's performance-based runs). Budget: 8 minutes
+# of wall time on 2 cores (about 12,000 evaluations with the ros2 integrator).
+name: quickstart-minact
+start: ../models/runner2d_running.yaml
+reference: ../data/reference/running_3.5ms_4subjects_mean_sd.csv
+variables:
+  excitations: true
+  initial_angles: {trunk: 5}
+  initial_speeds: {trunk: 30, hip_r: 30, knee_r: 60, ankle_r: 60, hip_l: 50, knee_l: 80, ankle_l: 60}
+  trunk_velocity: {x: [3.0, 4.0], y: [-0.8, 0.0]}
+  arm_swing: {amplitude_bw: [0, 0.25], phase: [0, 6.2832]}
+  mtp_stiffness: [0, 300]
+  stride_duration: [0.64, 0.80]
+cost:
+  - {type: MinAct, weight: 1, scale: initial}
+  - {type: Periodicity, weight: 2, scale: initial}
+  - {type: PassiveMoments, weight: 0.01, scale: initial}
+optimizer: {type: cmaes, sigma0: 0.02}
+budget: {evaluations: 100000, wall_seconds: 480}
+seed: 11
+checkpoint: {every_seconds: 30}
