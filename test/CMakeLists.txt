@@ -65,3 +65,13 @@ add_test(NAME install_plugin
   COMMAND bash ${PROJECT_SOURCE_DIR}/test/install_plugin_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
           ${CMAKE_CXX_COMPILER} "${CMAKE_CXX_COMPILER_LAUNCHER}")
 set_tests_properties(install_plugin PROPERTIES TIMEOUT 600)
+
+# --- studies: the figure script studies/plot_study.py (Python unittest; needs the system
+# /usr/bin/python3 with python3-matplotlib, exits 77 = skipped without it; ~6 s CPU) ---
+if(EXISTS /usr/bin/python3)
+  add_test(NAME plot_study COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/plot_study_test.py
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(plot_study PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+else()
+  message(STATUS "plot_study test not registered: no /usr/bin/python3")
+endif()

@@ -1,0 +1,186 @@
+#!/usr/bin/python3
+"""Tests of studies/plot_study.py (run by ctest with /usr/bin/python3; exit 77 = skipped
+when that interpreter lacks matplotlib or numpy)."""
+import contextlib
+import io
+import math
+import os
+import shutil
+import struct
+import subprocess
+import sys
+import tempfile
+import unittest
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+SCRIPT = os.path.join(ROOT, "studies", "plot_study.py")
+RESULT = os.path.join(ROOT, "studies", "study1", "results", "tracking_stage2")
+REFERENCE = os.path.join(ROOT, "data", "reference", "running_3.5ms_4subjects_mean_sd.csv")
+
+try:
+    import numpy as np
+    import matplotlib  # noqa: F401
+except ImportError as e:
+    print("plot_study test skipped: %s has no matplotlib/numpy (%s); install python3-matplotlib"
+          % (sys.executable, e))
+    sys.exit(77)
+
+sys.path.insert(0, os.path.join(ROOT, "studies"))
+import plot_study as ps  # noqa: E402
+
+
+class FigureSet(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.out = tempfile.mkdtemp(prefix="plot_study_test_")
+        cls.proc = subprocess.run([sys.executable, SCRIPT, "--reference", REFERENCE, "--out", cls.out,
+                                   "stage2=" + RESULT], capture_output=True, text=True, timeout=300)
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.out, ignore_errors=True)
+
+    def test_writes_four_png_and_four_pdf(self):
+        self.assertEqual(self.proc.returncode, 0, self.proc.stderr)
+        for name in ps.FIGURES:
+            for fmt, magic in (("png", b"\x89PNG"), ("pdf", b"%PDF")):
+                path = os.path.join(self.out, "%s.%s" % (name, fmt))
+                self.assertTrue(os.path.exists(path), path)
+                self.assertGreater(os.path.getsize(path), 1000, path)
+                with open(path, "rb") as f:
+                    self.assertEqual(f.read(4), magic, path)
+
+    def test_png_is_300_dpi(self):
+        # pHYs chunk: pixels per metre; 300 dpi = 11811 px/m.
+        with open(os.path.join(self.out, "angles_grf.png"), "rb") as f:
+            data = f.read()
+        k = data.find(b"pHYs")
+        self.assertGreater(k, 0)
+        ppm_x, ppm_y, unit = struct.unpack(">IIB", data[k + 4:k + 13])
+        self.assertEqual(unit, 1)
+        self.assertAlmostEqual(ppm_x * 0.0254, 300, delta=0.5)
+
+
+class StickFigureKinematics(unittest.TestCase):
+    """The stick figures put the model's contact points where the simulation had them:
+    under a loaded foot they are just below the ground (contact penetration), and no point
+    is below the ground while its foot carries no force."""
+
+    def test_feet_on_the_ground_in_stance_only(self):
+        run = ps.Run("stage2", RESULT, "k", os.path.join(ROOT, "models", "runner2d.yaml"))
+        skel = ps.Skeleton(run.model, run.model_path)
+        series = ps.run_pose_series(run, skel)
+        for side in skel.sides:
+            fy = run.stride["GRF_y_%s_bw" % side]
+            lowest = np.array([skel.contact_points(fr, side)[:, 1].min() for _, fr in series])
+            loaded, free = fy > 0.3, fy < 1e-6
+            self.assertTrue(loaded.any() and free.any())
+            self.assertTrue(np.all(lowest[loaded] < 0.002), lowest[loaded])
+            self.assertTrue(np.all(lowest[loaded] > -0.05), lowest[loaded])
+            self.assertTrue(np.all(lowest[free] > -0.002), lowest[free].min())
+
+    def test_reference_stance_on_the_ground_and_ballistic_flight(self):
+        ref = ps.Reference(REFERENCE)
+        skel = ps.Skeleton(ps.read_yaml(os.path.join(ROOT, "models", "runner2d.yaml")), "runner2d.yaml")
+        T = 0.72
+        series = ps.reference_pose_series(ref, skel, T)
+        self.assertEqual(len(series), len(ref.pct))
+        lowest = np.array([min(skel.contact_points(fr, s)[:, 1].min() for s in skel.sides) for _, fr in series])
+        hip = np.array([fr[skel.root][0][1] for _, fr in series])
+        fy = ref.mean["grf_y"][:-1]  # 100 % repeats 0 %
+        stance = (fy > ps.REF_CONTACT_BW) | (np.roll(fy, -50) > ps.REF_CONTACT_BW)  # right | left
+        stance = np.append(stance, stance[0])
+        self.assertTrue(stance.any() and not stance.all())
+        self.assertTrue(np.allclose(lowest[stance], 0, atol=1e-9))
+        self.assertTrue(np.all(lowest[~stance] > -0.005), lowest[~stance].min())  # the foot may still touch
+        dt = T / 100
+        flight = [k for k in range(1, 100) if not (stance[k - 1] or stance[k] or stance[k + 1])]
+        self.assertGreater(len(flight), 5)
+        for k in flight:  # free fall of the hip between the stances
+            self.assertAlmostEqual((hip[k + 1] - 2 * hip[k] + hip[k - 1]) / dt ** 2, -ps.GRAVITY, places=6)
+
+
+class YamlSubset(unittest.TestCase):
+    def test_structures_and_scalars(self):
+        text = ("# comment\nstatus: ok  # trailing\nn: 3\nx: -1.5e-3\nk: 5.0e7\nflag: true\nv: .nan\n"
+                "s: \"a: b # c\"\nempty: \"\"\nnested:\n  a: {p: 1, q: [1, 2]}\n  b:\n    - {name: x, at: [0.0, -0.1]}\n"
+                "    - type: T\n      sides: [r, l]\n      pts:\n        - 1\n        - 2\nlist:\n- 1\n- two\n"
+                "multi: [1,\n  2, 3]\n")
+        y = ps.parse_yaml(text)
+        self.assertEqual(y["status"], "ok")
+        self.assertEqual(y["n"], 3)
+        self.assertEqual(y["x"], -1.5e-3)
+        self.assertEqual(y["k"], 5.0e7)
+        self.assertIs(y["flag"], True)
+        self.assertTrue(math.isnan(y["v"]))
+        self.assertEqual(y["s"], "a: b # c")
+        self.assertEqual(y["empty"], "")
+        self.assertEqual(y["nested"]["a"], {"p": 1, "q": [1, 2]})
+        self.assertEqual(y["nested"]["b"], [{"name": "x", "at": [0.0, -0.1]},
+                                            {"type": "T", "sides": ["r", "l"], "pts": [1, 2]}])
+        self.assertEqual(y["list"], [1, "two"])
+        self.assertEqual(y["multi"], [1, 2, 3])
+
+    def test_bad_indentation_names_file_and_line(self):
+        with self.assertRaises(ps.InputError) as e:
+            ps.parse_yaml("a: 1\n    b: 2\n", "f.yaml")
+        self.assertIn("f.yaml:2", str(e.exception))
+
+    def test_agrees_with_pyyaml_on_the_repository_files(self):
+        try:
+            import yaml
+        except ImportError:
+            self.skipTest("no PyYAML to compare with")
+
+        def norm(v):  # PyYAML (YAML 1.1) reads 5.0e7 as a string; compare numbers as floats
+            if isinstance(v, dict):
+                return {str(k): norm(x) for k, x in v.items()}
+            if isinstance(v, list):
+                return [norm(x) for x in v]
+            if isinstance(v, bool) or v is None:
+                return v
+            if isinstance(v, (int, float)):
+                return "nan" if math.isnan(v) else float(v)
+            try:
+                return norm(float(v))
+            except ValueError:
+                return v
+
+        files = [os.path.join(RESULT, "summary.yaml"), os.path.join(RESULT, "best.yaml"),
+                 os.path.join(ROOT, "models", "runner2d.yaml"), os.path.join(ROOT, "studies", "study1", "tracking.yaml")]
+        for f in files:
+            with open(f) as fh:
+                text = fh.read()
+            self.assertEqual(norm(ps.parse_yaml(text, f)), norm(yaml.safe_load(text)), f)
+
+
+class BadInput(unittest.TestCase):
+    def run_main(self, argv):
+        err = io.StringIO()
+        with contextlib.redirect_stderr(err), contextlib.redirect_stdout(io.StringIO()):
+            rc = ps.main(argv)
+        return rc, err.getvalue()
+
+    def test_argument_without_name(self):
+        rc, err = self.run_main(["--out", tempfile.gettempdir(), RESULT])
+        self.assertEqual(rc, 2)
+        self.assertIn("NAME=RESULT_DIR", err)
+
+    def test_missing_column_names_file_and_column(self):
+        d = tempfile.mkdtemp(prefix="plot_study_bad_")
+        try:
+            for f in ("summary.yaml", "states.sto"):
+                shutil.copy(os.path.join(RESULT, f), d)
+            with open(os.path.join(RESULT, "stride.csv")) as src, open(os.path.join(d, "stride.csv"), "w") as dst:
+                for line in src:
+                    dst.write(line if line.startswith("#") else ",".join(line.split(",")[:3]) + "\n")
+            rc, err = self.run_main(["--out", d, "bad=" + d])
+            self.assertEqual(rc, 2)
+            self.assertIn(os.path.join(d, "stride.csv"), err)
+            self.assertIn("no column 'hip_flexion_r_deg'", err)
+        finally:
+            shutil.rmtree(d, ignore_errors=True)
+
+
+if __name__ == "__main__":
+    unittest.main(verbosity=2)
