@@ -1,10 +1,16 @@
 #!/usr/bin/env bash
-# The main job on the shipped defaults: install, build, run.
+# The main job on the shipped defaults: install, build, then the quickstart
+# optimization (studies/quickstart.yaml: MinAct running from the shipped
+# tracking solution, 8 minutes on 2 cores) and its figures, all in out/quickstart/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 bash scripts/build.sh
 build/app/stride model check models/runner2d.yaml
-# One step of the shipped running solution, with the reference comparison.
-build/app/stride simulate models/runner2d_running.yaml -o out/running \
+build/app/stride optimize studies/quickstart.yaml -o out/quickstart --threads "$(nproc)"
+# The start (the shipped tracking solution) next to the optimized run.
+build/app/stride simulate models/runner2d_running.yaml -o out/quickstart/start \
   --reference data/reference/running_3.5ms_4subjects_mean_sd.csv
+/usr/bin/python3 studies/plot_study.py --reference data/reference/running_3.5ms_4subjects_mean_sd.csv \
+  --out out/quickstart/figures tracking=out/quickstart/start minact=out/quickstart
+echo "quickstart: results and figures in out/quickstart/"
