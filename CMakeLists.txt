@@ -26,6 +26,8 @@ find_package(yaml-cpp 0.7 REQUIRED CONFIG)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
 
+include(cmake/sanitizers.cmake)  # STRIDE_SANITIZE, STRIDE_FUZZ
+
 option(STRIDE_BUILD_TESTS "Build the test suite" ON)
 # Shared libraries, so that a plugin loaded at run time registers its element
 # and objective types into the same registries as the stride command.
@@ -47,4 +49,7 @@ add_subdirectory(app)         # the `stride` command
 if(STRIDE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(test)
+endif()
+if(STRIDE_FUZZ)
+  add_subdirectory(fuzz)        # libFuzzer harnesses of the loaders (fuzz/README.md)
 endif()

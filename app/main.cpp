@@ -1,8 +1,13 @@
 // The `stride` command. Exit status: 0 success, 1 runtime failure, 2 bad input.
 #include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
 #include <cstdio>
 #include <cstring>
 #include <iostream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -48,6 +53,26 @@ std::string optionValue(const std::vector<std::string>& args, std::size_t& i) {
     return args[++i];
 }
 
+// A numeric option value: the whole text must be a number in [lo, hi] (an
+// integer where `integer` is set); otherwise a bad-input error naming the option.
+double numberOption(const std::vector<std::string>& args, std::size_t& i, bool integer, double lo, double hi) {
+    const std::string name = args[i];
+    const std::string text = optionValue(args, i);
+    char* end = nullptr;
+    errno = 0;
+    const double v = std::strtod(text.c_str(), &end);
+    if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(v) ||
+        (integer && (v != std::floor(v) || std::fabs(v) > 1e15)))
+        throw stride::InputError("", 0, name, std::string("expected ") + (integer ? "an integer" : "a number") +
+                                                  ", found '" + text + "'");
+    if (v < lo || v > hi) {
+        std::ostringstream range;
+        range << "must lie in [" << lo << ", " << hi << "], found " << text;
+        throw stride::InputError("", 0, name, range.str());
+    }
+    return v;
+}
+
 int simulate(const std::vector<std::string>& args) {
     std::string solutionFile, outDir;
     stride::SimulateOptions opt;
@@ -58,7 +83,7 @@ int simulate(const std::vector<std::string>& args) {
         else if (a == "--emg") opt.emgFile = optionValue(args, i);
         else if (a == "--full-stride") opt.fullStride = 1;
         else if (a == "--integrator") opt.integrator = optionValue(args, i);
-        else if (a == "--accuracy") opt.accuracy = std::stod(optionValue(args, i));
+        else if (a == "--accuracy") opt.accuracy = numberOption(args, i, false, 1e-14, 1);
         else if (!a.empty() && a[0] == '-') throw stride::InputError("", 0, a, "unknown option");
         else if (solutionFile.empty()) solutionFile = a;
         else throw stride::InputError("", 0, a, "unexpected argument");
@@ -88,10 +113,10 @@ int optimize(const std::vector<std::string>& args) {
     for (std::size_t i = 0; i < args.size(); ++i) {
         const std::string& a = args[i];
         if (a == "-o" || a == "--output") o.outDir = optionValue(args, i);
-        else if (a == "--threads") o.threads = std::stoi(optionValue(args, i));
+        else if (a == "--threads") o.threads = static_cast<int>(numberOption(args, i, true, 0, 1024));
         else if (a == "--resume") o.resume = true;
-        else if (a == "--budget") o.maxEvaluations = std::stoll(optionValue(args, i));
-        else if (a == "--seconds") o.maxSeconds = std::stod(optionValue(args, i));
+        else if (a == "--budget") o.maxEvaluations = static_cast<std::int64_t>(numberOption(args, i, true, 0, 1e15));
+        else if (a == "--seconds") o.maxSeconds = numberOption(args, i, false, 1e-3, 1e9);
         else if (a == "--quiet") o.quiet = true;
         else if (!a.empty() && a[0] == '-') throw stride::InputError("", 0, a, "unknown option");
         else if (o.experimentFile.empty()) o.experimentFile = a;
@@ -134,6 +159,9 @@ int main(int argc, char** argv) {
         return 2;
     } catch (const std::exception& e) {
         std::cerr << "stride: " << e.what() << "\n";
+        return 1;
+    } catch (...) {
+        std::cerr << "stride: stopped by an unknown error\n";
         return 1;
     }
 }

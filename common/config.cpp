@@ -1,7 +1,8 @@
 #include "common/config.h"
 
+#include "common/atomic_file.h"
+
 #include <cmath>
-#include <fstream>
 #include <sstream>
 
 namespace stride {
@@ -34,11 +35,9 @@ Config Config::loadString(const std::string& text, const std::string& name) {
 }
 
 Config Config::loadFile(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(path, 0, "", "cannot open the file");
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return loadString(ss.str(), path);
+    // readWholeFile names the system's reason and refuses a directory (which
+    // std::ifstream would "open" and read as an empty document).
+    return loadString(readWholeFile(path), path);
 }
 
 int Config::line() const { return line_; }

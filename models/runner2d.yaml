@@ -220,7 +220,7 @@ simulation:
   accuracy: 1.0e-3
   max_step: 0.01              # [s]
   max_steps: 200000           # integrator steps per simulation (cap)
-  max_wall_seconds: 20.0      # wall time per simulation (cap)
+  max_cpu_seconds: 20.0       # CPU time per simulation (cap; not wall time, so load does not change results)
   fall:                       # a fall ends the step early
     min_hip_height: 0.5       # [m] trunk (hip) height
     max_trunk_tilt_deg: 45.0  # |trunk angle from vertical|

@@ -55,8 +55,17 @@ void prepareOutputDirectory(const std::string& dir) {
     struct stat st {};
     if (::stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))
         throw FileWriteError(dir, "not a directory");
-    if (::access(dir.c_str(), W_OK) != 0)
-        throw FileWriteError(dir, std::string("output directory is not writable: ") + std::strerror(errno));
+    // Write a probe file the way every result file is written (temporary,
+    // fsync, rename) and remove it. access(W_OK) would not do: it says yes to
+    // root in a read-only folder and to anyone on a full file system. The
+    // probe is a few blocks, so a file system without room for them fails here.
+    const std::string probe = (dir.back() == '/' ? dir : dir + "/") + ".stride-write-check";
+    try {
+        writeFileAtomically(probe, std::string(16384, '\n'));
+    } catch (const FileWriteError& e) {
+        throw FileWriteError(dir, std::string("output directory is not writable (") + e.what() + ")");
+    }
+    ::unlink(probe.c_str());
 }
 
 }  // namespace stride

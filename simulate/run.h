@@ -31,8 +31,10 @@ SimulationSettings settingsFor(const RunnerModel& model, const SimulateOptions& 
 SimulationRun simulateSolution(const Solution& solution, const SimulateOptions& opt,
                                Detail detail = Detail::Full);
 
-// Create `dir` (and parents) if needed and check that it is writable, before
-// any work is spent. Throws FileWriteError.
+// Create `dir` (and parents) if needed and check that files can be written
+// into it (a probe file is written and removed), before any work is spent.
+// Throws FileWriteError naming the directory and the system's reason, e.g.
+// "No space left on device" or "Read-only file system".
 void prepareOutputDirectory(const std::string& dir);
 
 }  // namespace stride

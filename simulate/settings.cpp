@@ -9,7 +9,7 @@ SimulationSettings SimulationSettings::fromConfig(const Config& block) {
 }
 
 void SimulationSettings::override(const Config& b) {
-    b.allowOnly({"integrator", "accuracy", "max_step", "max_steps", "max_wall_seconds", "fall",
+    b.allowOnly({"integrator", "accuracy", "max_step", "max_steps", "max_cpu_seconds", "fall",
                  "contact_threshold_bw", "sample_interval", "full_stride"});
     if (b.has("integrator")) {
         integrator = b.string("integrator");
@@ -28,7 +28,7 @@ void SimulationSettings::override(const Config& b) {
         maxSteps = b.integer("max_steps");
         if (maxSteps <= 0) b["max_steps"].fail("must be positive");
     }
-    if (b.has("max_wall_seconds")) maxWallSeconds = b.positive("max_wall_seconds");
+    if (b.has("max_cpu_seconds")) maxCpuSeconds = b.positive("max_cpu_seconds");
     if (b.has("fall")) {
         const Config f = b["fall"];
         f.allowOnly({"min_hip_height", "max_trunk_tilt_deg"});

@@ -11,7 +11,7 @@ struct SimulationSettings {
     double accuracy = 1e-3;
     double maxStep = 0.01;          // [s]
     long maxSteps = 200000;         // integrator steps per simulation
-    double maxWallSeconds = 20.0;   // wall time per simulation
+    double maxCpuSeconds = 20.0;    // CPU time per simulation (its thread's)
     double minHipHeight = 0.5;      // [m] fall criterion
     double maxTrunkTiltDeg = 45.0;  // fall criterion
     double contactThresholdBW = 0.01;

@@ -1,7 +1,10 @@
 #include "simulate/step.h"
 
+#include <time.h>
+
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <memory>
 
 namespace stride {
@@ -33,6 +36,16 @@ std::unique_ptr<SimTK::Integrator> makeIntegrator(const std::string& name,
     if (name == "semi_explicit_euler2") return std::make_unique<SemiExplicitEuler2Integrator>(sys);
     if (name == "verlet") return std::make_unique<VerletIntegrator>(sys);
     return std::make_unique<ExplicitEulerIntegrator>(sys);
+}
+
+// CPU time of the calling thread, which runs the whole simulation. Unlike
+// wall time it is not stretched by other threads and processes, so the time
+// cap does not turn a good candidate into a failed one on a loaded machine
+// (results stay independent of the thread count and of the machine's load).
+double threadCpuSeconds() {
+    timespec ts{};
+    ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
 bool allFinite(const SimTK::Vector& v) {
@@ -208,7 +221,19 @@ void StepSimulator::record(const SimTK::State& s, Detail detail, Sample& out) co
 StepResult StepSimulator::simulate(const Solution& sol, Detail detail) const {
     SimTK::State s;
     std::string reason;
-    const StepStatus status = initialState(sol, s, reason);
+    StepStatus status = StepStatus::Ok;
+    try {
+        status = initialState(sol, s, reason);
+    } catch (const InputError&) {
+        throw;  // excitations that do not match the model: the user's to fix
+    } catch (const std::exception& e) {
+        // Simbody refusing to realize a pose or parameter set (it throws on
+        // NaN and on violated invariants) is a failed candidate, not a crash.
+        status = StepStatus::InvalidInitialState;
+        reason = std::string("the initial state cannot be realized: ") + e.what();
+        const auto nl = reason.find('\n');
+        if (nl != std::string::npos) reason = reason.substr(0, nl);
+    }
     const double T = sol.strideDuration;
     const double target = settings_.fullStride ? T : T / 2;
     if (status != StepStatus::Ok) {
@@ -227,6 +252,7 @@ StepResult StepSimulator::simulateFrom(const SimTK::State& initial, double durat
                                        Detail detail) const {
     using Clock = std::chrono::steady_clock;
     const auto start = Clock::now();
+    const double cpuStart = threadCpuSeconds();
     StepResult r;
     SimTK::State s = initial;
     r.initialState = s;
@@ -238,7 +264,10 @@ StepResult StepSimulator::simulateFrom(const SimTK::State& initial, double durat
     integ->setAccuracy(settings_.accuracy);
     integ->setMaximumStepSize(settings_.maxStep);
     integ->setAllowInterpolation(true);
-    integ->setInternalStepLimit(1000);
+    // stepTo returns after at most this many internal steps even short of
+    // the next sample, so the caps below are checked often also when the
+    // integrator crawls (a normal step takes ~5 steps per sample).
+    integ->setInternalStepLimit(50);
     integ->setFinalTime(r.targetTime);
     const double t0 = s.getTime();
     const int nSamples = std::max(2, static_cast<int>(std::ceil(duration / settings_.sampleInterval - 1e-9)) + 1);
@@ -280,10 +309,11 @@ StepResult StepSimulator::simulateFrom(const SimTK::State& initial, double durat
                     r.reason = "more than " + std::to_string(settings_.maxSteps) + " integrator steps";
                     break;
                 }
-                if (std::chrono::duration<double>(Clock::now() - start).count() >
-                    settings_.maxWallSeconds) {
+                if (threadCpuSeconds() - cpuStart > settings_.maxCpuSeconds) {
                     r.status = StepStatus::StepLimit;
-                    r.reason = "wall-time cap of " + std::to_string(settings_.maxWallSeconds) + " s";
+                    char cap[64];
+                    std::snprintf(cap, sizeof cap, "CPU-time cap of %g s", settings_.maxCpuSeconds);
+                    r.reason = cap;
                     break;
                 }
                 if (!check(integ->getState())) break;

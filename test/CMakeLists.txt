@@ -44,3 +44,8 @@ stride_test(test_optimize_job SOURCES test_optimize_job.cpp LIBS stride_optimize
 stride_test(test_cli SOURCES test_cli.cpp)
 target_compile_definitions(test_cli PRIVATE STRIDE_EXE="$<TARGET_FILE:stride>")
 add_dependencies(test_cli stride)
+
+# --- crash safety (kills `stride optimize` and resumes it) ---
+stride_test(test_kill_resume SOURCES test_kill_resume.cpp LIBS stride_simulate)
+target_compile_definitions(test_kill_resume PRIVATE STRIDE_EXE="$<TARGET_FILE:stride>")
+add_dependencies(test_kill_resume stride)

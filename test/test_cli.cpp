@@ -2,10 +2,14 @@
 // bad input, with a message that names the file, the line and the key
 // (app/main.cpp). Bad inputs must be reported before any simulation runs.
 #include <gtest/gtest.h>
+#include <sys/mount.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <chrono>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -215,4 +219,72 @@ TEST_F(Cli, OptimizeUnknownModelParameterInModelChanges) {
     const std::string path = write("experiment.yaml", text);
     const CliResult r = stride("optimize " + path + " -o " + dir_ + "/out --threads 1 --budget 2");
     expectBadInput(r, path, {lineOf(text, "model_changes:")}, "model_changes[0].set.vmaxx", "vmaxx");
+}
+
+TEST_F(Cli, NumericOptionsMustBeNumbersInRange) {
+    const std::string run = "optimize test/data/tiny_experiment.yaml -o " + dir_ + "/out ";
+    for (const std::string bad : {"--threads abc", "--threads 2x", "--threads -1", "--budget 1.5", "--budget -3",
+                                  "--seconds nan", "--seconds 0"}) {
+        const CliResult r = stride(run + bad);
+        EXPECT_EQ(r.status, 2) << bad << ": " << r.err;
+        const std::string option = bad.substr(0, bad.find(' '));
+        EXPECT_NE(r.err.find("key '" + option + "'"), std::string::npos) << bad << ": " << r.err;
+    }
+    const CliResult r = stride("simulate test/data/run_solution.yaml -o " + dir_ + "/out --accuracy fast");
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_NE(r.err.find("key '--accuracy'"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir_ + "/out/best.yaml"));
+}
+
+// ------------------------------------------------------------ output directories
+
+namespace {
+// A job that would run for hours, so that a check made only when the first
+// result is written (rather than before any work) shows up as a timeout.
+const std::string kLongJob = "optimize test/data/tiny_experiment.yaml --budget 1000000 --seconds 1000000 --threads 1";
+}  // namespace
+
+// An output directory that cannot be created or written is an exit-2 error
+// naming it, given before any evaluation. (CI runs as root, whom permission
+// bits do not stop: these paths fail for root too.)
+TEST_F(Cli, UnwritableOutputDirectoryIsReportedBeforeAnyWork) {
+    const std::string file = write("a_file", "not a directory\n");
+    for (const std::string out : {std::string("/proc/stride_out"), file + "/out", std::string("/sys/stride_out")}) {
+        const auto t0 = std::chrono::steady_clock::now();
+        const CliResult r = stride(kLongJob + " -o " + out);
+        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        EXPECT_EQ(r.status, 2) << out << ": " << r.err;
+        EXPECT_NE(r.err.find("error: cannot write '"), std::string::npos) << r.err;
+        EXPECT_NE(r.err.find(out.substr(0, out.rfind('/'))), std::string::npos) << r.err;
+        EXPECT_LT(seconds, 30.0) << out;
+    }
+    const CliResult sim = stride("simulate test/data/run_solution.yaml -o /proc/stride_out");
+    EXPECT_EQ(sim.status, 2) << sim.err;
+    EXPECT_NE(sim.err.find("/proc/stride_out"), std::string::npos) << sim.err;
+}
+
+// A full file system: the directory can be created (tmpfs and ext4 allow that
+// without free blocks) but not a file's bytes. The probe write finds it first.
+// Needs a tmpfs mount, so it runs as root (as CI does) and is skipped otherwise.
+TEST_F(Cli, FullOutputFileSystemIsReportedBeforeAnyWork) {
+    const std::string mnt = dir_ + "/full";
+    fs::create_directory(mnt);
+    if (::mount("tmpfs", mnt.c_str(), "tmpfs", 0, "size=64k") != 0)
+        GTEST_SKIP() << "cannot mount a small tmpfs here (" << std::strerror(errno) << ")";
+    {
+        std::ofstream fill(mnt + "/fill", std::ios::binary);
+        const std::string block(4096, 'x');
+        for (int i = 0; i < 64 && fill; ++i) fill << block;
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    const CliResult r = stride(kLongJob + " -o " + mnt + "/out");
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const CliResult sim = stride("simulate test/data/run_solution.yaml -o " + mnt + "/sim");
+    ::umount(mnt.c_str());
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_NE(r.err.find(mnt + "/out"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("No space left on device"), std::string::npos) << r.err;
+    EXPECT_LT(seconds, 30.0);
+    EXPECT_EQ(sim.status, 2) << sim.err;
+    EXPECT_NE(sim.err.find("No space left on device"), std::string::npos) << sim.err;
 }

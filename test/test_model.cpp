@@ -198,10 +198,18 @@ TEST(ModelBadInput, NegativeMass) {
 }
 
 TEST(ModelBadInput, NonFiniteNumber) {
-    const std::string text = modelTextWith("izz: 0.0357", "izz: .nan");
-    auto e = buildError(text);
-    EXPECT_EQ(e.key(), "segments.shank.izz");
-    EXPECT_EQ(e.line(), lineOf(text, "izz: .nan"));
+    // NaN, both infinities in YAML's spellings, and a literal that overflows.
+    for (const std::string value : {".nan", ".inf", "-.Inf", "+.INF", "1e999"}) {
+        const std::string text = modelTextWith("izz: 0.0357", "izz: " + value);
+        auto e = buildError(text);
+        EXPECT_EQ(e.key(), "segments.shank.izz") << value;
+        EXPECT_EQ(e.line(), lineOf(text, "izz: " + value)) << value;
+    }
+    // Inside a list and in a muscle (merged with muscle_defaults), too.
+    const std::string inList = modelTextWith("com: [0.0, -0.1826]", "com: [0.0, .nan]");
+    EXPECT_EQ(buildError(inList).key(), "segments.shank.com[1]");
+    const std::string inMuscle = modelTextWith("slack_length: 0.1070", "slack_length: .inf");
+    EXPECT_EQ(buildError(inMuscle).line(), lineOf(inMuscle, "slack_length: .inf"));
 }
 
 TEST(ModelBadInput, UnknownElementType) {

@@ -523,3 +523,118 @@ TEST(SolutionFile, RoundTripsEveryNumberExactly) {
     EXPECT_EQ(g.armAmplitudeBW, f.armAmplitudeBW);
     EXPECT_EQ(g.armPhase, f.armPhase);
 }
+
+// ------------------------------------------------------------ numerical faults
+//
+// Law (simulation.md 3): a step that cannot start or cannot go on is a result
+// with a status and its reason, never a crash or a hang; a step cap and a
+// wall-time cap bound every simulation.
+
+// In a file, a non-finite number is bad input at its line and key.
+TEST(SimulateFaults, NonFiniteNumbersInASolutionFileAreInputErrors) {
+    const std::string text = readText(fixtureSolutionPath());
+    struct Case { std::string from, to, key; };
+    const std::vector<Case> cases = {
+        {"hip_r: -100", "hip_r: .nan", "initial.speeds_deg_per_s.hip_r"},
+        {"knee_r: 10", "knee_r: -.inf", "initial.angles_deg.knee_r"},
+        {"trunk_velocity: [3.5, -0.3]", "trunk_velocity: [.Inf, -0.3]", "initial.trunk_velocity[0]"},
+        {"stride_duration: 0.7", "stride_duration: 1e999", "stride_duration"},
+    };
+    for (const auto& c : cases) {
+        std::string bad = text;
+        ASSERT_NE(bad.find(c.from), std::string::npos) << c.from;
+        bad.replace(bad.find(c.from), c.from.size(), c.to);
+        try {
+            Solution::load(Config::loadString(bad, fixtureSolutionPath()));
+            ADD_FAILURE() << c.to << " was accepted";
+        } catch (const InputError& e) {
+            EXPECT_EQ(e.key(), c.key) << e.what();
+            EXPECT_EQ(e.line(), lineOf(bad, c.to)) << e.what();
+        }
+    }
+}
+
+// Made in code (an optimizer's candidate, a script): a NaN initial speed is an
+// invalid initial state, reported before any integration.
+TEST(SimulateFaults, NonFiniteInitialStateIsReportedAndNotIntegrated) {
+    Solution s = Solution::loadFile(fixtureSolutionPath());
+    s.initialSpeedsDegPerS["hip_r"] = std::nan("");
+    const RunnerModel& m = sharedModel();
+    const StepResult r = StepSimulator(m, settingsFor(m, {})).simulate(s);
+    EXPECT_EQ(r.status, StepStatus::InvalidInitialState) << statusName(r.status);
+    EXPECT_NE(r.reason.find("non-finite"), std::string::npos) << r.reason;
+    EXPECT_TRUE(r.samples.empty());
+    EXPECT_EQ(r.endTime, 0.0);
+}
+
+// A tendon slack length longer than the whole muscle-tendon path leaves the
+// fibre no length at which it is isometric: invalid_initial_state, naming the
+// muscle. (The model itself is valid: another pose could be reachable.)
+TEST(SimulateFaults, AMuscleWithoutIsometricEquilibriumIsAnInvalidInitialState) {
+    const auto model = buildText(modelTextWith("slack_length: 0.1070", "slack_length: 5.0"));  // VAS
+    const Solution s = Solution::loadFile(fixtureSolutionPath());
+    const StepResult r = StepSimulator(*model, settingsFor(*model, {})).simulate(s);
+    EXPECT_EQ(r.status, StepStatus::InvalidInitialState) << statusName(r.status) << ": " << r.reason;
+    EXPECT_STREQ(statusName(r.status), "invalid_initial_state");
+    EXPECT_NE(r.reason.find("VAS"), std::string::npos) << r.reason;
+    EXPECT_NE(r.reason.find("isometric equilibrium"), std::string::npos) << r.reason;
+    EXPECT_TRUE(r.samples.empty());
+    // The measures keep the status and reason, so summary.yaml reports them.
+    const StrideTable table = buildStrideTable(*model, r, s.strideDuration, false);
+    const Measures meas = computeMeasures(*model, r, s.strideDuration, false, table, {});
+    EXPECT_EQ(meas.status, "invalid_initial_state");
+    EXPECT_EQ(meas.reason, r.reason);
+}
+
+// Absurd initial speeds (a million deg/s at every leg joint): the step ends
+// early with a failure status and its reason, within the caps. With the fall
+// checks switched off, what stops it is the divergence itself: a non-finite
+// state, the integrator giving up, or a cap.
+TEST(SimulateFaults, ADivergingStepEndsEarlyWithAStatusAndItsReason) {
+    Solution s = Solution::loadFile(fixtureSolutionPath());
+    for (auto& kv : s.initialSpeedsDegPerS)
+        if (kv.first != "trunk") kv.second = (kv.first.back() == 'l' ? -1 : 1) * 1e6;
+    s.initialVx = 1e4;
+    const RunnerModel& m = sharedModel();
+    SimulationSettings settings = settingsFor(m, {});
+    for (const bool fallChecks : {true, false}) {
+        if (!fallChecks) {
+            settings.minHipHeight = -1e300;
+            settings.maxTrunkTiltDeg = 1e300;
+            settings.maxSteps = 1000;  // the integrator crawls (steps of ~1e-7 s): let the cap stop it soon
+        }
+        const StepResult r = StepSimulator(m, settings).simulate(s);
+        std::printf("diverging step, fall checks %s: %s (%s) at t = %g s after %ld steps, %.3f s\n",
+                    fallChecks ? "on" : "off", statusName(r.status), r.reason.c_str(), r.endTime,
+                    r.integratorSteps, r.wallSeconds);
+        EXPECT_NE(r.status, StepStatus::Ok);
+        EXPECT_NE(r.status, StepStatus::InvalidInitialState) << r.reason;  // it starts, then diverges
+        if (!fallChecks) EXPECT_NE(r.status, StepStatus::Fell) << r.reason;
+        EXPECT_FALSE(r.reason.empty());
+        EXPECT_LT(r.endTime, r.targetTime);
+        EXPECT_LE(r.integratorSteps, settings.maxSteps + 50);  // caps are checked every <= 50 steps
+        EXPECT_LT(r.wallSeconds, settings.maxCpuSeconds + 30);
+    }
+}
+
+// The two caps: a step cap and a CPU-time cap each stop a normal step early
+// with status step_limit and say which cap it was.
+TEST(SimulateFaults, StepAndTimeCapsStopAStepWithStatusStepLimit) {
+    const Solution s = Solution::loadFile(fixtureSolutionPath());
+    const RunnerModel& m = sharedModel();
+    SimulationSettings few = settingsFor(m, {});
+    few.maxSteps = 30;
+    const StepResult bySteps = StepSimulator(m, few).simulate(s);
+    EXPECT_EQ(bySteps.status, StepStatus::StepLimit) << statusName(bySteps.status);
+    EXPECT_STREQ(statusName(bySteps.status), "step_limit");
+    EXPECT_NE(bySteps.reason.find("more than 30 integrator steps"), std::string::npos) << bySteps.reason;
+    EXPECT_LT(bySteps.endTime, bySteps.targetTime);
+
+    SimulationSettings brief = settingsFor(m, {});
+    brief.maxCpuSeconds = 0.05;
+    const StepResult byTime = StepSimulator(m, brief).simulate(s);
+    EXPECT_EQ(byTime.status, StepStatus::StepLimit) << statusName(byTime.status);
+    EXPECT_NE(byTime.reason.find("CPU-time cap of 0.05 s"), std::string::npos) << byTime.reason;
+    EXPECT_LT(byTime.endTime, byTime.targetTime);
+    EXPECT_LT(byTime.wallSeconds, 2.0);  // stops at the first check past 0.05 s, not at the end
+}

@@ -1,0 +1,3 @@
+name: &n runner
+body: *n
+segments: {<<: *n}
