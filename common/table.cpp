@@ -147,7 +147,7 @@ std::vector<std::string> splitOnWhitespace(const std::string& s) {
 bool isBlank(const std::string& s) { return s.find_first_not_of(" \t\r") == std::string::npos; }
 
 bool isCommentLine(const std::string& s) {
-    const auto b = s.find_first_not_of(" \t");
+    const auto b = s.find_first_not_of(" \t\r");  // the blanks trim() and isBlank() skip
     return b != std::string::npos && s[b] == '#';
 }
 
@@ -234,7 +234,13 @@ Table parseCsv(const std::string& text, const std::string& file) {
         }
         auto cells = splitOn(line.text, ',');
         if (!haveHeader) {
-            for (auto& c : cells) t.columns.push_back(unquote(trim(c)));
+            // Trimmed inside the quotes too, and of a byte-order mark there
+            // (U+FEFF, a zero-width space): a name is what a write gives back.
+            for (auto& c : cells) {
+                std::string name = trim(unquote(trim(c)));
+                if (name.compare(0, 3, "\xEF\xBB\xBF") == 0) name = trim(name.substr(3));
+                t.columns.push_back(name);
+            }
             t.header_line = line.number;
             checkColumnNames(t, file, line.number);
             haveHeader = true;
@@ -259,7 +265,9 @@ std::string formatCsv(const Table& t) {
     for (const auto& c : t.comments) out += commentLine(c) + "\n";
     for (std::size_t i = 0; i < t.columns.size(); ++i) {
         if (i) out += ',';
-        out += t.columns[i];
+        // Unquoted, a first name starting with '#' would read back as a comment.
+        const bool quote = i == 0 && t.columns[i][0] == '#';
+        out += quote ? '"' + t.columns[i] + '"' : t.columns[i];
     }
     out += '\n';
     for (const auto& row : t.rows) {

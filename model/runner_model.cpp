@@ -57,9 +57,34 @@ void runFactory(const Config& element, const std::string& kind, BuildContext& ct
     (*factory)(element, ctx);
 }
 
+// Exception text on one line (Simbody's messages span several).
+std::string oneLine(const std::string& text) {
+    std::string out;
+    for (char ch : text) {
+        const bool space = ch == '\n' || ch == '\r' || ch == '\t' || ch == ' ';
+        if (space && (out.empty() || out.back() == ' ')) continue;
+        out += space ? ' ' : ch;
+    }
+    while (!out.empty() && out.back() == ' ') out.pop_back();
+    return out;
+}
+
 }  // namespace
 
+// The checks of the builders catch what they can name by key; whatever values
+// still make Simbody or yaml-cpp refuse the model are bad input all the same.
 std::unique_ptr<RunnerModel> RunnerModel::build(const Config& root) {
+    try {
+        return buildUnchecked(root);
+    } catch (const SimTK::Exception::Base& e) {
+        throw InputError(root.file(), 0, "", "Simbody cannot build this model: " + oneLine(e.what()));
+    } catch (const YAML::Exception& e) {
+        throw InputError(root.file(), e.mark.line >= 0 ? e.mark.line + 1 : 0, "",
+                         "unexpected structure: " + e.msg);
+    }
+}
+
+std::unique_ptr<RunnerModel> RunnerModel::buildUnchecked(const Config& root) {
     registerBuiltinElements();
     std::unique_ptr<RunnerModel> m(new RunnerModel());
     m->config_ = root;
@@ -79,6 +104,12 @@ std::unique_ptr<RunnerModel> RunnerModel::build(const Config& root) {
     const std::vector<double> factors = root.numbers("out_of_plane_inertia_factors", 2);
     for (std::size_t i = 0; i < 2; ++i)
         if (!(factors[i] > 0)) root["out_of_plane_inertia_factors"].at(i).fail("must be positive");
+    // The central inertia (f0 Izz, f1 Izz, Izz) of every segment must be one a
+    // rigid body can have: each moment at most the sum of the other two.
+    if (factors[0] + factors[1] < 1 || factors[0] + 1 < factors[1] || factors[1] + 1 < factors[0])
+        root["out_of_plane_inertia_factors"].fail(
+            "the moments (f0 Izz, f1 Izz, Izz) break the triangle inequality: need f0 + f1 >= 1 and "
+            "|f0 - f1| <= 1");
 
     m->system_ = std::make_unique<SimTK::MultibodySystem>();
     m->matter_ = std::make_unique<SimTK::SimbodyMatterSubsystem>(*m->system_);

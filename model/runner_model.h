@@ -71,6 +71,8 @@ public:
 
 private:
     RunnerModel() = default;
+    // build() without its translation of Simbody's and yaml-cpp's exceptions.
+    static std::unique_ptr<RunnerModel> buildUnchecked(const Config& modelFile);
     std::string name_, file_;
     Config config_;
     std::unique_ptr<SimTK::MultibodySystem> system_;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include <filesystem>
 #include <fstream>
 
 #include "model/runner_model.h"
@@ -11,10 +12,27 @@
 namespace stride {
 
 namespace {
+// The name of a muscle entry, or "" for an entry that is not a map with a
+// plain name (the model builder reports those with their line).
+std::string nameOf(const YAML::Node& muscle) {
+    if (!muscle.IsMap()) return "";
+    const YAML::Node name = muscle["name"];
+    return name && name.IsScalar() ? name.Scalar() : "";
+}
+
+// The muscle entries of a model tree (none if `muscles` is not a list).
+std::vector<YAML::Node> muscleEntries(const YAML::Node& root) {
+    std::vector<YAML::Node> out;
+    const YAML::Node muscles = root["muscles"];
+    if (muscles && muscles.IsSequence())
+        for (const auto& m : muscles) out.push_back(m);
+    return out;
+}
+
 std::vector<std::string> muscleNames(const YAML::Node& root) {
     std::vector<std::string> out;
-    if (root["muscles"])
-        for (const auto& m : root["muscles"]) out.push_back(m["name"].Scalar());
+    for (const auto& m : muscleEntries(root))
+        if (!nameOf(m).empty()) out.push_back(nameOf(m));
     return out;
 }
 }  // namespace
@@ -62,12 +80,19 @@ YAML::Node applyModelChanges(const Config& modelFile, const Config& changes) {
             const Config ops = ch[op];
             for (const auto& key : ops.keys()) {
                 const double v = ops.number(key);
-                for (auto m : root["muscles"]) {
-                    if (std::find(which.begin(), which.end(), m["name"].Scalar()) == which.end()) continue;
-                    YAML::Node current = m[key] ? m[key] : (defaults ? defaults[key] : YAML::Node());
+                for (auto m : muscleEntries(root)) {
+                    const std::string name = nameOf(m);
+                    if (name.empty() || std::find(which.begin(), which.end(), name) == which.end()) continue;
+                    const YAML::Node own = static_cast<const YAML::Node&>(m)[key];
+                    const YAML::Node current =
+                        own ? own : (defaults && defaults.IsMap() ? defaults[key] : YAML::Node());
                     if (!current || !current.IsScalar())
                         ops.failAt(key, "muscles have no numeric parameter '" + key + "'");
-                    m[key] = std::string(op) == "set" ? v : current.as<double>() * v;
+                    double old = 0;
+                    if (!YAML::convert<double>::decode(current, old))
+                        ops.failAt(key, "muscle '" + name + "' has no numeric '" + key + "' to change (found '" +
+                                            current.Scalar() + "')");
+                    m[key] = std::string(op) == "set" ? v : old * v;
                 }
             }
         }
@@ -85,6 +110,8 @@ Experiment Experiment::loadFile(const std::string& path) {
     e.name = c.string("name", "experiment");
     auto readable = [&](const std::string& key) {
         const std::string p = resolvePath(c.string(key), path);
+        std::error_code ec;  // (no exception for an unreadable or overlong path)
+        if (std::filesystem::is_directory(p, ec)) c[key].fail("'" + p + "' is a directory, not a file");
         if (!std::ifstream(p)) c[key].fail("cannot open the file '" + p + "'");
         return p;
     };

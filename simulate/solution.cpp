@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -38,6 +39,9 @@ Solution Solution::load(const Config& c) {
     s.source_ = c;
     s.modelFile = c.string("model");
     s.modelPath = resolvePath(s.modelFile, c.file());
+    std::error_code ec;  // (no exception for an unreadable or overlong path)
+    if (std::filesystem::is_directory(s.modelPath, ec))
+        c["model"].fail("'" + s.modelPath + "' is a directory, not a model file");
     if (!std::ifstream(s.modelPath)) c["model"].fail("cannot open the model file '" + s.modelPath + "'");
     s.strideDuration = c.positive("stride_duration");
     if (c.has("arm_swing")) {

@@ -212,6 +212,19 @@ TEST(ModelBadInput, NonFiniteNumber) {
     EXPECT_EQ(buildError(inMuscle).line(), lineOf(inMuscle, "slack_length: .inf"));
 }
 
+// Found by fuzz/fuzz_model: factors a rigid body cannot have reached Simbody,
+// whose exception escaped as a crash of `stride model check`.
+TEST(ModelBadInput, OutOfPlaneInertiaFactorsARigidBodyCannotHave) {
+    for (const std::string factors : {"[12.0, 0.2]", "[0.3, 0.2]", "[0.2, 1.5]"}) {
+        const std::string text = modelTextWith("out_of_plane_inertia_factors: [1.0, 0.2]",
+                                               "out_of_plane_inertia_factors: " + factors);
+        auto e = buildError(text);
+        EXPECT_EQ(e.key(), "out_of_plane_inertia_factors") << factors;
+        EXPECT_EQ(e.line(), lineOf(text, "out_of_plane_inertia_factors: " + factors));
+        EXPECT_NE(e.reason().find("triangle inequality"), std::string::npos) << e.reason();
+    }
+}
+
 TEST(ModelBadInput, UnknownElementType) {
     const std::string text = modelTextWith("type: JointDamping", "type: JointDampner");
     auto e = buildError(text);

@@ -511,3 +511,31 @@ TEST(ModelChanges, SetAndScaleReachTheBuiltModel) {
     // The model file itself is untouched.
     EXPECT_NEAR(Config::loadFile(defaultModelPath())["segments"]["trunk"].number("mass"), 35.52, 0);
 }
+
+// A model whose muscle list is malformed (an entry that is not a map, a
+// parameter that is not a number) and changes that touch non-numeric keys are
+// input errors, never yaml-cpp exceptions (these escaped as exit status 1).
+TEST(ModelChanges, OnMalformedMusclesOrNonNumericKeysAreInputErrors) {
+    const std::string modelText = modelTextWith("  - name: GLU ", "  - XYZ\n  - name: GLU ");
+    const Config model = Config::loadString(
+        modelText.substr(0, modelText.find("vmax: 12.0")) + "vmax: fast" +
+            modelText.substr(modelText.find("vmax: 12.0") + std::string("vmax: 12.0").size()),
+        "model.yaml");
+    auto errorOf = [&](const std::string& changes) -> InputError {
+        try {
+            applyModelChanges(model, Config::loadString("changes: " + changes + "\n", "experiment.yaml")["changes"]);
+        } catch (const InputError& e) {
+            return e;
+        }
+        ADD_FAILURE() << changes << " was accepted";
+        return InputError("", 0, "", "");
+    };
+    EXPECT_EQ(errorOf("[{muscles: all, scale: {vmax: 2}}]").key(), "changes[0].scale.vmax");
+    EXPECT_EQ(errorOf("[{muscles: [GLU], set: {name: 3}}]").key(), "changes[0].set.name");
+    EXPECT_EQ(errorOf("[{muscles: [XYZ], set: {pcsa: 3}}]").key(), "changes[0].muscles[0]");  // not a muscle entry
+    // A numeric parameter of the well-formed entries still changes.
+    const YAML::Node changed = applyModelChanges(
+        model, Config::loadString("changes: [{muscles: all, set: {pcsa: 3}}]\n", "experiment.yaml")["changes"]);
+    EXPECT_EQ(changed["muscles"][0]["pcsa"].as<double>(), 3.0);  // ILP
+    EXPECT_EQ(changed["muscles"][2]["pcsa"].as<double>(), 3.0);  // GLU, after the entry XYZ
+}

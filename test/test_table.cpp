@@ -143,6 +143,19 @@ TEST(Csv, ReadsCommentsCrLfBlankLinesAndQuotedNames) {
     EXPECT_EQ(t.column("y"), (std::vector<double>{2, 4}));
     EXPECT_EQ(t.lineOfRow(1), 8);
     EXPECT_EQ(stride::parseCsv("\xEF\xBB\xBFpct,x\n0,1\n", "bom.csv").columns.front(), "pct");
+    // Spaces inside the quotes are trimmed too, so that writing the table and
+    // reading it back gives the same names (found by fuzz/fuzz_csv).
+    const Table q = stride::parseCsv("\" pct \",\"\tVAS_mean \"\n0,1\n", "quoted.csv");
+    EXPECT_EQ(q.columns, (std::vector<std::string>{"pct", "VAS_mean"}));
+    EXPECT_EQ(stride::parseCsv(stride::formatCsv(q), "again.csv").columns, q.columns);
+    EXPECT_THROW(stride::parseCsv("\"  \",x\n1,2\n", "blank.csv"), InputError);  // empty once trimmed
+    EXPECT_EQ(stride::parseCsv("\"\xEF\xBB\xBFpct\",x\n0,1\n", "bom_in_quotes.csv").columns.front(), "pct");
+    // A quoted first name may start with '#'; written, it is quoted again (a
+    // bare '#' line is a comment), and a '#' after a stray '\r' is a comment.
+    const Table hash = stride::parseCsv("\"#n\",x\n0,1\n", "hash.csv");
+    EXPECT_EQ(hash.columns.front(), "#n");
+    EXPECT_EQ(stride::parseCsv(stride::formatCsv(hash), "again.csv").columns, hash.columns);
+    EXPECT_EQ(stride::parseCsv("\r# note\nx\n1\n", "cr.csv").comments, (std::vector<std::string>{"note"}));
 }
 
 // Law: every bad file names the file and the 1-based line (and the column
