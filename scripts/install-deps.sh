@@ -2,7 +2,10 @@
 # Install the Debian packages stride needs (Debian 12, as root). Safe to re-run.
 set -euo pipefail
 pkgs=(build-essential cmake libsimbody-dev libeigen3-dev libnlopt-cxx-dev libyaml-cpp-dev
-      libgtest-dev libbenchmark-dev python3-matplotlib)
+      libgtest-dev libbenchmark-dev python3-matplotlib
+      # scripts/test-sanitizers.sh: clang and libFuzzer's runtime for fuzz/, llvm-symbolizer
+      # for readable sanitizer reports (gcc's ASan/UBSan/TSan runtimes come with build-essential)
+      clang libclang-rt-14-dev llvm)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
