@@ -224,7 +224,7 @@ simulation:
   accuracy: 2.0e-2            # ros2: local error per step, weights 1 rad/m (q), 10 rad/s (u), |z| (z)
   max_step: 0.002             # [s] ros2 records at its steps and interpolates onto the output grid
   max_steps: 200000           # integrator steps per simulation (cap)
-  max_wall_seconds: 20.0      # wall time per simulation (cap)
+  max_cpu_seconds: 20.0       # CPU time per simulation (cap; not wall time, so load does not change results)
   fall:                       # a fall ends the step early
     min_hip_height: 0.5       # [m] trunk (hip) height
     max_trunk_tilt_deg: 45.0  # |trunk angle from vertical|

@@ -1,9 +1,12 @@
 #include "simulate/step.h"
 
+#include <time.h>
+
 #include "simulate/ros2_integrator.h"
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <memory>
 
 namespace stride {
@@ -46,7 +49,10 @@ public:
         integ_->setAccuracy(set.accuracy);
         integ_->setMaximumStepSize(set.maxStep);
         integ_->setAllowInterpolation(true);
-        integ_->setInternalStepLimit(1000);
+        // stepTo returns after at most this many internal steps even short of
+        // the next sample, so the caps are checked often also when the
+        // integrator crawls (a normal step takes ~5 steps per sample).
+        integ_->setInternalStepLimit(50);
         integ_->setFinalTime(finalTime);
     }
     void initialize(const SimTK::State& s) { integ_->initialize(s); }
@@ -59,6 +65,16 @@ public:
 private:
     std::unique_ptr<SimTK::Integrator> integ_;
 };
+
+// CPU time of the calling thread, which runs the whole simulation. Unlike
+// wall time it is not stretched by other threads and processes, so the time
+// cap does not turn a good candidate into a failed one on a loaded machine
+// (results stay independent of the thread count and of the machine's load).
+double threadCpuSeconds() {
+    timespec ts{};
+    ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 
 bool allFinite(const SimTK::Vector& v) {
     for (int i = 0; i < v.size(); ++i)
@@ -280,7 +296,19 @@ void StepSimulator::record(const SimTK::State& s, Detail detail, Sample& out) co
 StepResult StepSimulator::simulate(const Solution& sol, Detail detail) const {
     SimTK::State s;
     std::string reason;
-    const StepStatus status = initialState(sol, s, reason);
+    StepStatus status = StepStatus::Ok;
+    try {
+        status = initialState(sol, s, reason);
+    } catch (const InputError&) {
+        throw;  // excitations that do not match the model: the user's to fix
+    } catch (const std::exception& e) {
+        // Simbody refusing to realize a pose or parameter set (it throws on
+        // NaN and on violated invariants) is a failed candidate, not a crash.
+        status = StepStatus::InvalidInitialState;
+        reason = std::string("the initial state cannot be realized: ") + e.what();
+        const auto nl = reason.find('\n');
+        if (nl != std::string::npos) reason = reason.substr(0, nl);
+    }
     const double T = sol.strideDuration;
     const double target = settings_.fullStride ? T : T / 2;
     if (status != StepStatus::Ok) {
@@ -299,6 +327,7 @@ StepResult StepSimulator::simulateFrom(const SimTK::State& initial, double durat
                                        Detail detail) const {
     using Clock = std::chrono::steady_clock;
     const auto start = Clock::now();
+    const double cpuStart = threadCpuSeconds();
     StepResult r;
     SimTK::State s = initial;
     r.initialState = s;
@@ -348,9 +377,11 @@ StepResult StepSimulator::simulateFrom(const SimTK::State& initial, double durat
                     r.reason = "more than " + std::to_string(settings_.maxSteps) + " integrator steps";
                     break;
                 }
-                if (std::chrono::duration<double>(Clock::now() - start).count() > settings_.maxWallSeconds) {
+                if (threadCpuSeconds() - cpuStart > settings_.maxCpuSeconds) {
                     r.status = StepStatus::StepLimit;
-                    r.reason = "wall-time cap of " + std::to_string(settings_.maxWallSeconds) + " s";
+                    char cap[64];
+                    std::snprintf(cap, sizeof cap, "CPU-time cap of %g s", settings_.maxCpuSeconds);
+                    r.reason = cap;
                     break;
                 }
                 if (!check(ros2.state())) break;
@@ -401,10 +432,11 @@ StepResult StepSimulator::simulateFrom(const SimTK::State& initial, double durat
                     r.reason = "more than " + std::to_string(settings_.maxSteps) + " integrator steps";
                     break;
                 }
-                if (std::chrono::duration<double>(Clock::now() - start).count() >
-                    settings_.maxWallSeconds) {
+                if (threadCpuSeconds() - cpuStart > settings_.maxCpuSeconds) {
                     r.status = StepStatus::StepLimit;
-                    r.reason = "wall-time cap of " + std::to_string(settings_.maxWallSeconds) + " s";
+                    char cap[64];
+                    std::snprintf(cap, sizeof cap, "CPU-time cap of %g s", settings_.maxCpuSeconds);
+                    r.reason = cap;
                     break;
                 }
                 if (!check(integ->state())) break;

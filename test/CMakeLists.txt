@@ -75,3 +75,8 @@ if(EXISTS /usr/bin/python3)
 else()
   message(STATUS "plot_study test not registered: no /usr/bin/python3")
 endif()
+
+# --- crash safety (kills `stride optimize` and resumes it) ---
+stride_test(test_kill_resume SOURCES test_kill_resume.cpp LIBS stride_simulate)
+target_compile_definitions(test_kill_resume PRIVATE STRIDE_EXE="$<TARGET_FILE:stride>")
+add_dependencies(test_kill_resume stride)
