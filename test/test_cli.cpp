@@ -285,6 +285,7 @@ TEST_F(Cli, StabilityBadSolutionNamesTheFileLineAndKey) {
     const CliResult r = stride("stability " + path + " -o " + dir_ + "/out");
     expectBadInput(r, path, {lineOf(text, "  VAS:")}, "excitations.VAS[3]", "1.5");
     EXPECT_FALSE(fs::exists(dir_ + "/out/summary.yaml"));
+}
 
 TEST_F(Cli, NumericOptionsMustBeNumbersInRange) {
     const std::string run = "optimize test/data/tiny_experiment.yaml -o " + dir_ + "/out ";

@@ -639,10 +639,10 @@ TEST(SimulateFaults, StepAndTimeCapsStopAStepWithStatusStepLimit) {
     EXPECT_LT(bySteps.endTime, bySteps.targetTime);
 
     SimulationSettings brief = settingsFor(m, {});
-    brief.maxCpuSeconds = 0.05;
+    brief.maxCpuSeconds = 0.002;  // a whole step takes about 30 ms with ros2
     const StepResult byTime = StepSimulator(m, brief).simulate(s);
     EXPECT_EQ(byTime.status, StepStatus::StepLimit) << statusName(byTime.status);
-    EXPECT_NE(byTime.reason.find("CPU-time cap of 0.05 s"), std::string::npos) << byTime.reason;
+    EXPECT_NE(byTime.reason.find("CPU-time cap of 0.002 s"), std::string::npos) << byTime.reason;
     EXPECT_LT(byTime.endTime, byTime.targetTime);
-    EXPECT_LT(byTime.wallSeconds, 2.0);  // stops at the first check past 0.05 s, not at the end
+    EXPECT_LT(byTime.wallSeconds, 2.0);  // stops at the first check past the cap, not at the end
 }
