@@ -13,6 +13,7 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     using namespace stride;
     const std::string input = fuzz::bytes(data, size);
+    if (fuzz::mentionsPlugins(input)) return 0;  // its own model could load libraries
     const std::string marker = "\n%%model\n";
     const auto split = input.find(marker);
     const std::string path = fuzz::scratchDir() + "/experiment.yaml";

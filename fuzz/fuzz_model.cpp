@@ -8,8 +8,10 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     using namespace stride;
+    const std::string text = fuzz::bytes(data, size);
+    if (fuzz::mentionsPlugins(text)) return 0;
     fuzz::loadsOrReportsInputError([&] {
-        auto model = RunnerModel::build(Config::loadString(fuzz::bytes(data, size), "model.yaml"));
+        auto model = RunnerModel::build(Config::loadString(text, "model.yaml"));
         std::ostringstream summary;
         printModelSummary(*model, summary);
     });

@@ -31,6 +31,10 @@ void loadsOrReportsInputError(Load&& load) {
     }
 }
 
+// A model's `plugins:` key loads shared libraries (dlopen), which runs their
+// code by design; inputs that name it are skipped rather than fuzzed.
+inline bool mentionsPlugins(const std::string& text) { return text.find("plugins") != std::string::npos; }
+
 inline std::string sourceFile(const std::string& rel) { return std::string(STRIDE_SOURCE_DIR) + "/" + rel; }
 
 inline std::string readText(const std::string& path) {
