@@ -357,6 +357,29 @@ StepResult StepSimulator::simulateFrom(const SimTK::State& initial, double durat
         }
         return true;
     };
+    // The step and CPU-time caps that bound every simulation, whatever the integrator.
+    auto withinCaps = [&](long steps) -> bool {
+        if (steps > settings_.maxSteps) {
+            r.status = StepStatus::StepLimit;
+            r.reason = "more than " + std::to_string(settings_.maxSteps) + " integrator steps";
+            return false;
+        }
+        if (threadCpuSeconds() - cpuStart > settings_.maxCpuSeconds) {
+            r.status = StepStatus::StepLimit;
+            char cap[64];
+            std::snprintf(cap, sizeof cap, "CPU-time cap of %g s", settings_.maxCpuSeconds);
+            r.reason = cap;
+            return false;
+        }
+        return true;
+    };
+    // An integrator's exception is a reported status; its first line is the reason.
+    auto integratorFailed = [&](const std::exception& e) {
+        r.status = StepStatus::IntegratorFailed;
+        r.reason = e.what();
+        const auto nl = r.reason.find('\n');
+        if (nl != std::string::npos) r.reason = r.reason.substr(0, nl);
+    };
 
     if (settings_.integrator == "ros2") {
         // Steps longer than the output grid: record at every accepted step
@@ -372,25 +395,13 @@ StepResult StepSimulator::simulateFrom(const SimTK::State& initial, double durat
             record(ros2.state(), detail, recorded.back());
             while (ros2.time() < r.targetTime - 1e-12) {
                 ros2.step(r.targetTime);
-                if (ros2.stepsTaken() > settings_.maxSteps) {
-                    r.status = StepStatus::StepLimit;
-                    r.reason = "more than " + std::to_string(settings_.maxSteps) + " integrator steps";
-                    break;
-                }
-                if (threadCpuSeconds() - cpuStart > settings_.maxCpuSeconds) {
-                    r.status = StepStatus::StepLimit;
-                    char cap[64];
-                    std::snprintf(cap, sizeof cap, "CPU-time cap of %g s", settings_.maxCpuSeconds);
-                    r.reason = cap;
-                    break;
-                }
+                if (!withinCaps(ros2.stepsTaken())) break;
                 if (!check(ros2.state())) break;
                 recorded.emplace_back();
                 record(ros2.state(), detail, recorded.back());
             }
         } catch (const std::exception& e) {
-            r.status = StepStatus::IntegratorFailed;
-            r.reason = e.what();
+            integratorFailed(e);
         }
         // Onto the grid t0 + k dt, up to the last recorded time.
         const double tLast = recorded.back().t;
@@ -427,18 +438,7 @@ StepResult StepSimulator::simulateFrom(const SimTK::State& initial, double durat
             const double tk = k == nSamples - 1 ? r.targetTime : t0 + k * settings_.sampleInterval;
             while (integ->state().getTime() < tk * (1 - 1e-14)) {
                 integ->stepTo(tk);
-                if (integ->steps() > settings_.maxSteps) {
-                    r.status = StepStatus::StepLimit;
-                    r.reason = "more than " + std::to_string(settings_.maxSteps) + " integrator steps";
-                    break;
-                }
-                if (threadCpuSeconds() - cpuStart > settings_.maxCpuSeconds) {
-                    r.status = StepStatus::StepLimit;
-                    char cap[64];
-                    std::snprintf(cap, sizeof cap, "CPU-time cap of %g s", settings_.maxCpuSeconds);
-                    r.reason = cap;
-                    break;
-                }
+                if (!withinCaps(integ->steps())) break;
                 if (!check(integ->state())) break;
             }
             if (r.status != StepStatus::Ok) break;
@@ -448,10 +448,7 @@ StepResult StepSimulator::simulateFrom(const SimTK::State& initial, double durat
             record(st, detail, r.samples.back());
         }
     } catch (const std::exception& e) {
-        r.status = StepStatus::IntegratorFailed;
-        r.reason = e.what();
-        const auto nl = r.reason.find('\n');
-        if (nl != std::string::npos) r.reason = r.reason.substr(0, nl);
+        integratorFailed(e);
     }
     r.endTime = integ->state().getTime();
     r.finalState = integ->state();
