@@ -25,6 +25,10 @@ find_package(NLopt 2.7 REQUIRED CONFIG NAMES nlopt_cxx CONFIGS NLoptConfig.cmake
 find_package(yaml-cpp 0.7 REQUIRED CONFIG)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
+# Optional: distributed optimization over MPI (optimize/mpi_job.h); MPI's C
+# API from C++, without the deprecated C++ bindings.
+set(MPI_CXX_SKIP_MPICXX ON)
+find_package(MPI COMPONENTS CXX)
 
 include(cmake/sanitizers.cmake)  # STRIDE_SANITIZE, STRIDE_FUZZ
 

@@ -33,7 +33,8 @@ const char* kUsage =
     "        [--emg EMG.csv] [--full-stride] [--integrator NAME] [--accuracy A]\n"
     "  stride optimize EXPERIMENT.yaml -o DIR optimize the controls of an experiment;\n"
     "        [--threads N] [--resume]       writes best.yaml, history.csv, checkpoint and\n"
-    "        [--budget EVALS] [--seconds S] the simulation of the best solution\n"
+    "        [--budget EVALS] [--seconds S] the simulation of the best solution; under\n"
+    "        [--rank-timeout S]             mpirun or srun, over MPI ranks (docs/cluster.md)\n"
     "  stride bench [SOLUTION.yaml] [--json] simulation speed against the RK-Merson\n"
     "        [--repeat N]                   baseline, accuracy against a 1e-8 reference\n"
     "  stride stability SOLUTION.yaml -o DIR Floquet multipliers of the step-to-step map\n"
@@ -132,13 +133,14 @@ int optimize(const std::vector<std::string>& args) {
         else if (a == "--budget") o.maxEvaluations = static_cast<std::int64_t>(numberOption(args, i, true, 0, 1e15));
         else if (a == "--seconds") o.maxSeconds = numberOption(args, i, false, 1e-3, 1e9);
         else if (a == "--quiet") o.quiet = true;
+        else if (a == "--rank-timeout") o.rankTimeout = std::stod(optionValue(args, i));
         else if (!a.empty() && a[0] == '-') throw stride::InputError("", 0, a, "unknown option");
         else if (o.experimentFile.empty()) o.experimentFile = a;
         else throw stride::InputError("", 0, a, "unexpected argument");
     }
     if (o.experimentFile.empty() || o.outDir.empty()) {
         std::cerr << "usage: stride optimize EXPERIMENT.yaml -o DIR [--threads N] [--resume]\n"
-                     "                       [--budget EVALUATIONS] [--seconds S] [--quiet]\n";
+                     "                       [--budget EVALUATIONS] [--seconds S] [--rank-timeout S] [--quiet]\n";
         return 2;
     }
     return stride::runOptimizeJob(o);

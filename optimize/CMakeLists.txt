@@ -28,6 +28,8 @@ add_library(stride_optimize
   experiment.cpp
   runner_evaluator.cpp
   optimize_job.cpp
+  sweep.cpp
+  mpi_launch.cpp
   objectives/tracking.cpp
   objectives/min_cot.cpp
   objectives/min_act.cpp
@@ -40,3 +42,11 @@ add_library(stride_optimize
 )
 target_include_directories(stride_optimize PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(stride_optimize PUBLIC stride_optimizers stride_simulate)
+
+# Optimization over MPI ranks (optimize/mpi_job.h), when Open MPI is found
+# (libopenmpi-dev); without it `stride optimize` runs on one machine only.
+if(MPI_CXX_FOUND)
+  target_sources(stride_optimize PRIVATE mpi_evaluator.cpp mpi_job.cpp)
+  target_compile_definitions(stride_optimize PRIVATE STRIDE_HAVE_MPI OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
+  target_link_libraries(stride_optimize PRIVATE MPI::MPI_CXX)
+endif()

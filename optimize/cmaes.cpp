@@ -134,6 +134,12 @@ void Cmaes::begin(const std::vector<double>& start) {
     finished_.clear();
 }
 
+std::size_t Cmaes::candidatesPerBatch(std::size_t dimension) const {
+    if (options_.population > 0) return static_cast<std::size_t>(options_.population);
+    const double n = static_cast<double>(std::max<std::size_t>(1, dimension));
+    return 4 + static_cast<std::size_t>(std::floor(3.0 * std::log(n)));
+}
+
 std::size_t Cmaes::nextBatchSize() const { return finished_.empty() ? lambda_ : 0; }
 
 void Cmaes::ask(std::vector<std::vector<double>>& xs) {

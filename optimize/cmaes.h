@@ -53,6 +53,7 @@ public:
 
     std::string name() const override { return "cmaes"; }
     std::string optionsText() const override;
+    std::size_t candidatesPerBatch(std::size_t dimension) const override;
     const CmaesOptions& options() const { return options_; }
 
     // Fold any real number into [0, 1] (period 2); the identity on [0, 1].

@@ -107,11 +107,11 @@ YAML::Node applyModelChanges(const Config& modelFile, const Config& changes) {
     return root;
 }
 
-Experiment Experiment::loadFile(const std::string& path) {
+Experiment Experiment::loadFile(const std::string& path, const SweepVariant* variant) {
     const Config c = Config::loadFile(path);
     c.allowOnly({"name", "description", "plugins", "model", "model_changes", "start",
                  "start_excitations", "reference", "variables", "cost", "failure", "simulation",
-                 "optimizer", "budget", "seed", "checkpoint"});
+                 "optimizer", "budget", "seed", "checkpoint", "sweep"});
     // Built-in types first, so that a plugin's type of the same name replaces
     // the built-in one; then the plugins, before any model or term is made.
     registerBuiltinElements();
@@ -121,6 +121,10 @@ Experiment Experiment::loadFile(const std::string& path) {
     Experiment e;
     e.file = path;
     e.name = c.string("name", "experiment");
+    if (variant) {
+        e.variant = variant->name;
+        e.name += "/" + variant->name;
+    }
     auto readable = [&](const std::string& key) {
         const std::string p = resolvePath(c.string(key), path);
         std::error_code ec;  // (no exception for an unreadable or overlong path)
@@ -136,6 +140,10 @@ Experiment Experiment::loadFile(const std::string& path) {
         e.modelChanged = true;
     } else {
         e.model = modelFile;
+    }
+    if (variant) {
+        e.model = e.model.derived(applyModelChanges(e.model, variant->modelChanges), "");
+        e.modelChanged = true;
     }
     auto model = RunnerModel::build(e.model);  // checks the (changed) model now
     if (c.has("start_excitations")) {

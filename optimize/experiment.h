@@ -8,6 +8,7 @@
 #include "common/config.h"
 #include "optimize/design_variables.h"
 #include "optimize/optimizer.h"
+#include "optimize/sweep.h"
 #include "simulate/run.h"
 
 namespace stride {
@@ -19,7 +20,8 @@ struct FailureCost {
 
 struct Experiment {
     std::string file;
-    std::string name;
+    std::string name;             // with "/<variant>" for a variant of a sweep
+    std::string variant;          // the sweep variant's name; empty: not a sweep
     std::string modelPath;        // the model file named by the experiment (or its start)
     Config model;                 // the model tree after model_changes
     bool modelChanged = false;
@@ -36,7 +38,10 @@ struct Experiment {
     std::int64_t checkpointEveryEvaluations = 0;
     double checkpointEverySeconds = 60;
 
-    static Experiment loadFile(const std::string& path);
+    // The experiment of a file; with `variant`, that variant of its sweep
+    // (its model changes follow the experiment's own).
+    static Experiment loadFile(const std::string& path, const SweepVariant* variant = nullptr);
+    std::size_t dimension() const { return variables.size(); }
     // YAML text of the changed model (for DIR/model.yaml).
     std::string modelYaml() const;
 };

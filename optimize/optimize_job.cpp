@@ -15,6 +15,10 @@
 #include "optimize/experiment.h"
 #include "optimize/optimizer_registry.h"
 #include "optimize/runner_evaluator.h"
+#include "optimize/mpi_launch.h"
+#ifdef STRIDE_HAVE_MPI
+#include "optimize/mpi_job.h"
+#endif
 
 namespace stride {
 
@@ -63,6 +67,7 @@ public:
     int concurrency() const override { return inner_.concurrency(); }
     std::vector<std::string> partNames() const override { return parts_; }
     const Table& table() const { return table_; }
+    std::int64_t evaluations() const { return count_; }
     double wallSeconds() const {
         return offsetSeconds_ +
                std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
@@ -89,25 +94,45 @@ std::string formatDuration(double s) {
 
 }  // namespace
 
-int runOptimizeJob(const OptimizeJobOptions& o) {
-    namespace fs = std::filesystem;
-    Experiment e = Experiment::loadFile(o.experimentFile);
-    prepareOutputDirectory(o.outDir);
-    auto optimizer = makeOptimizer(e.optimizer);
+void setInitialScales(Experiment& e) {
+    RunnerEvaluator probe(e);
+    e.costScales = probe.rawValues(e.start);
+}
+
+int threadsOf(const OptimizeJobOptions& o) {
     const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
-    const int threads = o.threads > 0 ? o.threads : static_cast<int>(hw);
+    return o.threads > 0 ? o.threads : static_cast<int>(hw);
+}
+
+std::vector<JobPart> loadJobParts(const OptimizeJobOptions& o) {
+    const std::vector<SweepVariant> variants = readSweep(Config::loadFile(o.experimentFile));
+    std::vector<JobPart> parts;
+    if (variants.empty()) {
+        parts.push_back({Experiment::loadFile(o.experimentFile), o.outDir});
+        return parts;
+    }
+    for (const auto& v : variants)
+        parts.push_back({Experiment::loadFile(o.experimentFile, &v), o.outDir + "/" + v.name});
+    return parts;
+}
+
+int runJobPart(JobPart& part, const OptimizeJobOptions& o, const BatchEvaluatorMaker& makeEvaluator,
+               int threads, int ranks) {
+    namespace fs = std::filesystem;
+    Experiment& e = part.experiment;
+    const std::string& outDir = part.outDir;
+    prepareOutputDirectory(outDir);
+    auto optimizer = makeOptimizer(e.optimizer);
 
     // Scales "initial": the term's magnitude at the start point (same on resume).
-    {
-        RunnerEvaluator probe(e);
-        const std::vector<double> raw = probe.rawValues(e.start);
-        e.costScales = raw;
-    }
-    ThreadPoolEvaluator pool([&e] { return std::make_unique<RunnerEvaluator>(e); }, threads);
-    HistoryEvaluator history(pool, pool.partNames());
+    setInitialScales(e);
+    gInterrupt = false;
+    std::unique_ptr<BatchEvaluator> evaluator = makeEvaluator(e, gInterrupt);
+    HistoryEvaluator history(*evaluator, evaluator->partNames());
 
-    const std::string checkpointPath = o.outDir + "/checkpoint";
-    const std::string historyPath = o.outDir + "/history.csv";
+    const std::string checkpointPath = outDir + "/checkpoint";
+    const std::string historyPath = outDir + "/history.csv";
+    std::int64_t checkpointEvaluations = -1;  // of the last checkpoint there is; -1 none
     RunSettings rs;
     rs.seed = e.seed;
     rs.budget = e.budget;
@@ -119,7 +144,8 @@ int runOptimizeJob(const OptimizeJobOptions& o) {
         const Config run = (*rs.resume)["run"];
         Table old;
         if (fs::exists(historyPath)) old = readCsv(historyPath);
-        history.resumeFrom(old, run.integer("evaluations"), run.number("seconds", 0));
+        checkpointEvaluations = run.integer("evaluations");
+        history.resumeFrom(old, checkpointEvaluations, run.number("seconds", 0));
         if (!o.quiet)
             std::fprintf(stderr, "resuming from %s at %ld evaluations\n", checkpointPath.c_str(),
                          run.integer("evaluations"));
@@ -129,6 +155,7 @@ int runOptimizeJob(const OptimizeJobOptions& o) {
     rs.checkpoint.write = [&](const std::string& text) {
         writeCsv(history.table(), historyPath);
         writeFileAtomically(checkpointPath, text);
+        checkpointEvaluations = history.evaluations();
     };
     rs.onProgress = [&](const Progress& p) {
         if (o.quiet) return;
@@ -137,55 +164,101 @@ int runOptimizeJob(const OptimizeJobOptions& o) {
                      p.evaluationsPerSecond, formatDuration(p.secondsLeft).c_str());
     };
     rs.progressEverySeconds = 10;
-    gInterrupt = false;
     rs.interrupt = &gInterrupt;
     std::signal(SIGINT, onSignal);
     std::signal(SIGTERM, onSignal);
 
-    const OptimizationResult result = optimizer->minimize(history, rs);
+    OptimizationResult result;
+    try {
+        result = optimizer->minimize(history, rs);
+    } catch (const InputError&) {
+        std::signal(SIGINT, SIG_DFL);
+        std::signal(SIGTERM, SIG_DFL);
+        throw;
+    } catch (const std::exception& ex) {
+        // Say what is left to resume from: the failed batch is lost, the
+        // checkpoint before it is complete (written atomically).
+        std::signal(SIGINT, SIG_DFL);
+        std::signal(SIGTERM, SIG_DFL);
+        const std::string left =
+            checkpointEvaluations >= 0
+                ? "the last checkpoint, " + checkpointPath + " at " + std::to_string(checkpointEvaluations) +
+                      " evaluations, resumes the run with --resume"
+                : "no checkpoint was written yet";
+        throw std::runtime_error(std::string(ex.what()) + "; " + left);
+    }
     std::signal(SIGINT, SIG_DFL);
     std::signal(SIGTERM, SIG_DFL);
     writeCsv(history.table(), historyPath);
 
     // best.yaml references the model it belongs to, relative to DIR.
     Solution best = e.variables.decode(result.bestX, e.start);
-    const fs::path dir = fs::absolute(o.outDir);
+    const fs::path dir = fs::absolute(outDir);
     if (e.modelChanged) {
-        writeFileAtomically(o.outDir + "/model.yaml", e.modelYaml());
+        writeFileAtomically(outDir + "/model.yaml", e.modelYaml());
         best.modelFile = "model.yaml";
-        best.modelPath = o.outDir + "/model.yaml";
+        best.modelPath = outDir + "/model.yaml";
     } else {
         best.modelFile = fs::relative(fs::absolute(e.modelPath), dir).string();
         best.modelPath = e.modelPath;
     }
-    best.save(o.outDir + "/best.yaml");
+    best.save(outDir + "/best.yaml");
 
     SimulateOptions so = e.simulation;
     so.referenceFile = e.referencePath;
     SimulationRun run = simulateSolution(best, so, Detail::Full);
-    writeSimulationFiles(o.outDir, *run.model, *run.simulator, run.step, run.stride, run.measures,
-                         "solution: best.yaml of experiment " + o.experimentFile);
+    writeSimulationFiles(outDir, *run.model, *run.simulator, run.step, run.stride, run.measures,
+                         "solution: best.yaml of experiment " + o.experimentFile +
+                             (e.variant.empty() ? "" : ", sweep variant " + e.variant));
     std::ostringstream opt;
     opt << "optimization:\n"
-        << "  experiment: \"" << o.experimentFile << "\"\n"
-        << "  optimizer: " << optimizer->name() << "\n"
+        << "  experiment: \"" << o.experimentFile << "\"\n";
+    if (!e.variant.empty()) opt << "  variant: \"" << e.variant << "\"\n";
+    opt << "  optimizer: " << optimizer->name() << "\n"
         << "  evaluations: " << result.evaluations << "\n"
         << "  wall_time_s: " << history.wallSeconds() << "\n"
         << "  threads: " << threads << "\n"
+        << "  ranks: " << ranks << "\n"
         << "  seed: " << e.seed << "\n"
         << "  best_cost: " << formatDouble(result.bestCost) << "\n"
         << "  stop_reason: " << toString(result.reason) << "\n"
         << "  stop_detail: \"" << result.detail << "\"\n"
         << "  cost_parts:\n";
-    const auto names = pool.partNames();
+    const auto names = evaluator->partNames();
     for (std::size_t i = 0; i < names.size() && i < result.bestEvaluation.parts.size(); ++i)
         opt << "    " << names[i] << ": " << formatDouble(result.bestEvaluation.parts[i]) << "\n";
-    writeFileAtomically(o.outDir + "/summary.yaml", summaryYaml(run.measures) + opt.str());
+    writeFileAtomically(outDir + "/summary.yaml", summaryYaml(run.measures) + opt.str());
     if (!o.quiet)
-        std::fprintf(stderr, "done: %lld evaluations, best cost %.6g (%s); status %s, speed %.3f m/s; wrote %s\n",
+        std::fprintf(stderr, "done%s%s: %lld evaluations, best cost %.6g (%s); status %s, speed %.3f m/s; wrote %s\n",
+                     e.variant.empty() ? "" : " ", e.variant.c_str(),
                      static_cast<long long>(result.evaluations), result.bestCost, toString(result.reason),
-                     run.measures.status.c_str(), run.measures.speed, o.outDir.c_str());
+                     run.measures.status.c_str(), run.measures.speed, outDir.c_str());
     return result.reason == StopReason::Interrupted ? 1 : 0;
+}
+
+int runOptimizeJob(const OptimizeJobOptions& o) {
+#ifdef STRIDE_HAVE_MPI
+    if (launchedByMpi()) return runOptimizeJobOverMpi(o);
+#else
+    // Each copy would run the whole job and write the same files.
+    if (launchedByMpi() && launchedProcessCount() > 1)
+        throw std::runtime_error("started as " + std::to_string(launchedProcessCount()) +
+                                 " processes by mpirun or srun, but this stride was built without MPI "
+                                 "(install libopenmpi-dev and rebuild)");
+#endif
+    std::vector<JobPart> parts = loadJobParts(o);
+    const int threads = threadsOf(o);
+    const BatchEvaluatorMaker threadPool = [threads](const Experiment& e, const std::atomic<bool>&) {
+        return std::make_unique<ThreadPoolEvaluator>([&e] { return std::make_unique<RunnerEvaluator>(e); },
+                                                     threads);
+    };
+    // A sweep's variants one after another; an interrupt ends the sweep.
+    int status = 0;
+    for (JobPart& part : parts) {
+        status = runJobPart(part, o, threadPool, threads, 1);
+        if (status != 0) break;
+    }
+    return status;
 }
 
 }  // namespace stride

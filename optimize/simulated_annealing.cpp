@@ -98,6 +98,11 @@ std::size_t SimulatedAnnealing::movesInNextBatch() const {
     return std::min(b, n_ - nextVariable_);  // a batch never crosses the end of a sweep
 }
 
+std::size_t SimulatedAnnealing::candidatesPerBatch(std::size_t dimension) const {
+    // A batch's moves, plus the combined point of the last batch when it is re-evaluated.
+    return (options_.batchSize > 0 ? static_cast<std::size_t>(options_.batchSize) : dimension) + 1;
+}
+
 std::size_t SimulatedAnnealing::nextBatchSize() const {
     switch (phase_) {
         case Phase::Start:

@@ -63,6 +63,7 @@ public:
 
     std::string name() const override { return "simulated_annealing"; }
     std::string optionsText() const override;
+    std::size_t candidatesPerBatch(std::size_t dimension) const override;
     const SimulatedAnnealingOptions& options() const { return options_; }
 
 protected:

@@ -40,6 +40,7 @@ stride_test(test_ros2 SOURCES test_ros2.cpp LIBS stride_simulate stride_muscle_p
 stride_test(test_optimizers SOURCES test_optimizers.cpp LIBS stride_optimizers)
 stride_test(test_objectives SOURCES test_objectives.cpp LIBS stride_optimize)
 stride_test(test_optimize_job SOURCES test_optimize_job.cpp LIBS stride_optimize)
+stride_test(test_sweep SOURCES test_sweep.cpp LIBS stride_optimize)
 
 # --- stability ---
 stride_test(test_stability SOURCES test_stability.cpp LIBS stride_stability)
@@ -80,3 +81,11 @@ endif()
 stride_test(test_kill_resume SOURCES test_kill_resume.cpp LIBS stride_simulate)
 target_compile_definitions(test_kill_resume PRIVATE STRIDE_EXE="$<TARGET_FILE:stride>")
 add_dependencies(test_kill_resume stride)
+
+# --- MPI (only when Open MPI is found): the stride command under mpirun ---
+if(MPI_CXX_FOUND)
+  stride_test(test_mpi SOURCES test_mpi.cpp)
+  target_compile_definitions(test_mpi PRIVATE STRIDE_EXE="$<TARGET_FILE:stride>"
+                                              STRIDE_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+  add_dependencies(test_mpi stride)
+endif()
