@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# Evaluations per second of one optimization on 1 MPI rank and on 2 ranks (one
+# thread each), alternating, REPS times; also the leader's communication
+# statistics of each 2-rank run (docs/cluster.md). Run it on an idle machine.
+# usage: scripts/bench-mpi.sh [EXPERIMENT] [EVALUATIONS] [REPS]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+experiment=${1:-studies/study1/minact_short.yaml}
+budget=${2:-76}
+reps=${3:-3}
+# As root, on this machine only (docs/cluster.md).
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+export OMPI_MCA_btl=self,vader OMPI_MCA_btl_vader_single_copy_mechanism=none
+out=$(mktemp -d)
+trap 'rm -rf "$out"' EXIT
+echo "experiment $experiment, $budget evaluations, $(nproc) cores"
+for rep in $(seq "$reps"); do
+  for np in 1 2; do
+    load=$(cut -d' ' -f1 /proc/loadavg)
+    mpirun -np "$np" build/app/stride optimize "$experiment" -o "$out/np$np-$rep" --budget "$budget" \
+      --threads 1 2> "$out/log"
+    rate=$(grep -o '[0-9.]* eval/s' "$out/log" | tail -1)
+    stats=$(grep '^mpi: .* batches' "$out/log" | sed 's/^mpi: //')
+    echo "rep $rep | $np rank(s) | $rate | load before $load | $stats"
+  done
+  cmp -s "$out/np1-$rep/best.yaml" "$out/np2-$rep/best.yaml" || echo "rep $rep: best.yaml differs!"
+done
