@@ -9,7 +9,6 @@
 #include <cstring>
 #include <deque>
 #include <mutex>
-#include <optional>
 #include <stdexcept>
 #include <thread>
 
@@ -326,7 +325,6 @@ void MpiBatchEvaluator::evaluate(const std::vector<std::vector<double>>& xs, std
     Backoff backoff;
     Message m;
     LocalEvaluators::Done d;
-    std::optional<Clock::time_point> interruptedAt;
     double mpiSeconds = 0;
     auto timed = [&mpiSeconds](auto&& f) {
         const auto t0 = Clock::now();
@@ -415,16 +413,15 @@ void MpiBatchEvaluator::evaluate(const std::vector<std::vector<double>>& xs, std
                         " s (a hung or lost rank; --rank-timeout sets the limit)");
                 }
         if (interrupt_.load()) {
-            // Under mpirun a signal reaches every rank (mpirun also sends one
-            // when a rank died), so the other ranks' candidates will not come
-            // back: say so while mpirun still forwards this rank's output.
-            if (!interruptedAt) interruptedAt = now;
-            if (std::chrono::duration<double>(now - *interruptedAt).count() > 0.2) {
+            // Under mpirun a signal reaches every rank (mpirun sends one when
+            // a rank died, and kills this one soon after), so the other ranks'
+            // candidates will not come back: say so at once.
+            std::string holders;
+            for (int r = 1; r < size_; ++r)
+                if (!inFlight[static_cast<std::size_t>(r)].empty())
+                    holders += (holders.empty() ? "" : ", ") + std::to_string(r);
+            if (!holders.empty()) {
                 failed_ = true;
-                std::string holders;
-                for (int r = 1; r < size_; ++r)
-                    if (!inFlight[static_cast<std::size_t>(r)].empty())
-                        holders += (holders.empty() ? "" : ", ") + std::to_string(r);
                 throw std::runtime_error("interrupted by a signal while rank(s) " + holders +
                                          " held candidates of batch " + std::to_string(batch) +
                                          " (the job was cancelled, or mpirun ended it because a rank died)");
