@@ -295,14 +295,18 @@ MpiBatchEvaluator::~MpiBatchEvaluator() {
     if (!quiet_ && !failed_ && stats_.batches > 0) {
         const double b = static_cast<double>(stats_.batches);
         const double remote = static_cast<double>(std::max<std::int64_t>(1, stats_.remoteCandidates));
+        // Slots busy: the share of (slots x batch time) spent evaluating; the
+        // rest is communication and the wait for a batch's last candidate.
+        const double busy = stats_.evaluationSeconds / (concurrency() * std::max(1e-9, stats_.batchSeconds));
         std::fprintf(stderr,
                      "mpi: %d ranks, %lld batches, %lld candidates on other ranks and %lld here; "
                      "per batch %.1f ms of which %.3f ms in MPI calls here; per remote candidate "
-                     "%.3f ms round trip beyond its evaluation\n",
+                     "%.3f ms round trip beyond its evaluation; %d slots %.1f %% busy\n",
                      size_, static_cast<long long>(stats_.batches),
                      static_cast<long long>(stats_.remoteCandidates),
                      static_cast<long long>(stats_.localCandidates), 1e3 * stats_.batchSeconds / b,
-                     1e3 * stats_.mpiCallSeconds / b, 1e3 * stats_.remoteOverheadSeconds / remote);
+                     1e3 * stats_.mpiCallSeconds / b, 1e3 * stats_.remoteOverheadSeconds / remote,
+                     concurrency(), 100 * busy);
     }
 }
 
@@ -362,6 +366,7 @@ void MpiBatchEvaluator::evaluate(const std::vector<std::vector<double>>& xs, std
             progressed = true;
         }
         while (local_->pop(d)) {
+            stats_.evaluationSeconds += d.seconds;
             out[d.index] = std::move(d.evaluation);
             failed[d.index] = d.failed;
             errors[d.index] = d.error;
@@ -387,6 +392,7 @@ void MpiBatchEvaluator::evaluate(const std::vector<std::vector<double>>& xs, std
             if (resultBatch != batch || index >= n || it == slots.end())
                 throw std::logic_error("MPI: rank " + std::to_string(m.source) +
                                        " returned a candidate it was not sent");
+            stats_.evaluationSeconds += seconds;
             stats_.remoteOverheadSeconds +=
                 std::max(0.0, std::chrono::duration<double>(received - it->sent).count() - seconds);
             slots.erase(it);

@@ -46,6 +46,7 @@ struct MpiStatistics {
     double batchSeconds = 0;        // wall time inside evaluate()
     double mpiCallSeconds = 0;      // the leader's time inside MPI calls
     double remoteOverheadSeconds = 0;  // per remote candidate: round trip minus its evaluation, summed
+    double evaluationSeconds = 0;   // wall time of the evaluations themselves, on every rank, summed
 };
 
 class MpiBatchEvaluator : public BatchEvaluator {

@@ -17,11 +17,17 @@ echo "experiment $experiment, $budget evaluations, $(nproc) cores"
 for rep in $(seq "$reps"); do
   for np in 1 2; do
     load=$(cut -d' ' -f1 /proc/loadavg)
-    mpirun -np "$np" build/app/stride optimize "$experiment" -o "$out/np$np-$rep" --budget "$budget" \
+    # --bind-to none: on a machine shared with other work, a rank pinned to a
+    # busy core would measure that core, not stride.
+    mpirun --bind-to none -np "$np" build/app/stride optimize "$experiment" -o "$out/np$np-$rep" --budget "$budget" \
       --threads 1 2> "$out/log"
-    rate=$(grep -o '[0-9.]* eval/s' "$out/log" | tail -1)
     stats=$(grep '^mpi: .* batches' "$out/log" | sed 's/^mpi: //')
-    echo "rep $rep | $np rank(s) | $rate | load before $load | $stats"
+    # Evaluations per second inside the batches (without the start-up and the
+    # final simulation of the best): candidates / (batches x ms per batch).
+    rate=$(echo "$stats" | awk '{for (i = 1; i <= NF; i++) { if ($(i+1) == "batches,") b = $i;
+      if ($(i+1) == "candidates") r = $i; if ($(i+1) == "here;" && $(i-1) == "and") l = $i;
+      if ($i == "per" && $(i+1) == "batch") ms = $(i+2) } printf "%.3f", (r + l) / (b * ms / 1000)}')
+    echo "rep $rep | $np rank(s) | $rate eval/s | load before $load | $stats"
   done
   cmp -s "$out/np1-$rep/best.yaml" "$out/np2-$rep/best.yaml" || echo "rep $rep: best.yaml differs!"
 done
