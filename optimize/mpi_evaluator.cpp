@@ -1,5 +1,6 @@
 #include "optimize/mpi_evaluator.h"
 
+#include <time.h>
 #include <unistd.h>
 
 #include <condition_variable>
@@ -27,7 +28,7 @@ enum Tag : int {
     kJob = 1,      // leader -> worker: part, dimension, part-name count, cost scales
     kReady = 2,    // worker -> leader: capacity (threads), error text ("" when ready)
     kTask = 3,     // leader -> worker: batch, index, x
-    kResult = 4,   // worker -> leader: batch, index, Evaluation, seconds, error text
+    kResult = 4,   // worker -> leader: batch, index, Evaluation, wall and CPU seconds, error text
     kEndJob = 5,   // leader -> worker: the part is over
     kQuit = 6,     // leader -> worker: the job is over
 };
@@ -146,6 +147,12 @@ Fault faultFromEnvironment() {
     return f;
 }
 
+double threadCpuSeconds() {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 }  // namespace
 
 // Threads that each own a RunnerEvaluator and take queued candidates as they
@@ -157,7 +164,8 @@ public:
         std::uint64_t batch = 0;
         std::size_t index = 0;
         Evaluation evaluation;
-        double seconds = 0;
+        double seconds = 0;     // wall time of the evaluation
+        double cpuSeconds = 0;  // CPU time of its thread
         bool failed = false;
         std::string error;
     };
@@ -216,6 +224,7 @@ private:
             d.batch = t.batch;
             d.index = t.index;
             const auto start = Clock::now();
+            const double cpuStart = threadCpuSeconds();
             try {
                 d.evaluation = evaluator.evaluate(t.x);
             } catch (const std::exception& ex) {
@@ -226,6 +235,7 @@ private:
                 d.error = "unknown error";
             }
             d.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+            d.cpuSeconds = threadCpuSeconds() - cpuStart;
             lock.lock();
             done_.push_back(std::move(d));
             resultReady_.notify_one();
@@ -301,12 +311,14 @@ MpiBatchEvaluator::~MpiBatchEvaluator() {
         std::fprintf(stderr,
                      "mpi: %d ranks, %lld batches, %lld candidates on other ranks and %lld here; "
                      "per batch %.1f ms of which %.3f ms in MPI calls here; per remote candidate "
-                     "%.3f ms round trip beyond its evaluation; %d slots %.1f %% busy\n",
+                     "%.3f ms round trip beyond its evaluation; %d slots %.1f %% busy; evaluations "
+                     "got %.0f %% of a core\n",
                      size_, static_cast<long long>(stats_.batches),
                      static_cast<long long>(stats_.remoteCandidates),
                      static_cast<long long>(stats_.localCandidates), 1e3 * stats_.batchSeconds / b,
                      1e3 * stats_.mpiCallSeconds / b, 1e3 * stats_.remoteOverheadSeconds / remote,
-                     concurrency(), 100 * busy);
+                     concurrency(), 100 * busy,
+                     100 * stats_.evaluationCpuSeconds / std::max(1e-9, stats_.evaluationSeconds));
     }
 }
 
@@ -367,6 +379,7 @@ void MpiBatchEvaluator::evaluate(const std::vector<std::vector<double>>& xs, std
         }
         while (local_->pop(d)) {
             stats_.evaluationSeconds += d.seconds;
+            stats_.evaluationCpuSeconds += d.cpuSeconds;
             out[d.index] = std::move(d.evaluation);
             failed[d.index] = d.failed;
             errors[d.index] = d.error;
@@ -385,6 +398,7 @@ void MpiBatchEvaluator::evaluate(const std::vector<std::vector<double>>& xs, std
             ev.cost = u.get<double>();
             ev.parts = u.getDoubles();
             const double seconds = u.get<double>();
+            const double cpuSeconds = u.get<double>();
             const std::string error = u.getString();
             auto& slots = inFlight[static_cast<std::size_t>(m.source)];
             auto it = slots.begin();
@@ -393,6 +407,7 @@ void MpiBatchEvaluator::evaluate(const std::vector<std::vector<double>>& xs, std
                 throw std::logic_error("MPI: rank " + std::to_string(m.source) +
                                        " returned a candidate it was not sent");
             stats_.evaluationSeconds += seconds;
+            stats_.evaluationCpuSeconds += cpuSeconds;
             stats_.remoteOverheadSeconds +=
                 std::max(0.0, std::chrono::duration<double>(received - it->sent).count() - seconds);
             slots.erase(it);
@@ -510,6 +525,7 @@ void serveMpiLeader(MPI_Comm comm, std::vector<JobPart>& parts, int threads) {
             result.put<double>(d.evaluation.cost);
             result.putDoubles(d.evaluation.parts);
             result.put<double>(d.seconds);
+            result.put<double>(d.cpuSeconds);
             result.putString(d.failed ? (d.error.empty() ? std::string("failed") : d.error) : std::string());
             send(comm, 0, kResult, result);
             progressed = true;

@@ -47,6 +47,7 @@ struct MpiStatistics {
     double mpiCallSeconds = 0;      // the leader's time inside MPI calls
     double remoteOverheadSeconds = 0;  // per remote candidate: round trip minus its evaluation, summed
     double evaluationSeconds = 0;   // wall time of the evaluations themselves, on every rank, summed
+    double evaluationCpuSeconds = 0;  // their CPU time (below the wall time when cores are shared)
 };
 
 class MpiBatchEvaluator : public BatchEvaluator {

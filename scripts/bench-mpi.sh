@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Evaluations per second of one optimization on 1 MPI rank and on 2 ranks (one
 # thread each), alternating, REPS times; also the leader's communication
-# statistics of each 2-rank run (docs/cluster.md). Run it on an idle machine.
+# statistics of each run (docs/cluster.md). Run it on an idle machine; on a
+# busy one the "at whole cores" rate corrects for the share of the cores the
+# evaluations got.
 # usage: scripts/bench-mpi.sh [EXPERIMENT] [EVALUATIONS] [REPS]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -27,7 +29,11 @@ for rep in $(seq "$reps"); do
     rate=$(echo "$stats" | awk '{for (i = 1; i <= NF; i++) { if ($(i+1) == "batches,") b = $i;
       if ($(i+1) == "candidates") r = $i; if ($(i+1) == "here;" && $(i-1) == "and") l = $i;
       if ($i == "per" && $(i+1) == "batch") ms = $(i+2) } printf "%.3f", (r + l) / (b * ms / 1000)}')
-    echo "rep $rep | $np rank(s) | $rate eval/s | load before $load | $stats"
+    # On a shared machine the evaluations get only part of a core; what they
+    # would do with whole cores (an estimate): rate / that share.
+    share=$(echo "$stats" | sed -n 's/.*got \([0-9.]*\) % of a core.*/\1/p')
+    whole=$(awk -v r="$rate" -v s="$share" 'BEGIN { printf "%.3f", (s > 0 ? r * 100 / s : 0) }')
+    echo "rep $rep | $np rank(s) | $rate eval/s, $whole at whole cores | load before $load | $stats"
   done
   cmp -s "$out/np1-$rep/best.yaml" "$out/np2-$rep/best.yaml" || echo "rep $rep: best.yaml differs!"
 done
