@@ -25,12 +25,13 @@ using Clock = std::chrono::steady_clock;
 // packed bytes (Packer): all ranks run the same binary on machines of one
 // architecture, and doubles travel as their exact bytes.
 enum Tag : int {
-    kJob = 1,      // leader -> worker: part, dimension, part-name count, cost scales
-    kReady = 2,    // worker -> leader: capacity (threads), error text ("" when ready)
-    kTask = 3,     // leader -> worker: batch, index, x
-    kResult = 4,   // worker -> leader: batch, index, Evaluation, wall and CPU seconds, error text
-    kEndJob = 5,   // leader -> worker: the part is over
-    kQuit = 6,     // leader -> worker: the job is over
+    kJob = 1,    // leader -> worker: part, dimension, part-name count, cost scales
+    kReady = 2,  // worker -> leader: capacity (threads), error text ("" when ready)
+    kTask = 3,   // leader -> worker: batch, index, x
+    kResult = 4,  // worker -> leader: batch, index, Evaluation, seconds queued, seconds and CPU
+                  // seconds of the evaluation, error text
+    kEndJob = 5,  // leader -> worker: the part is over
+    kQuit = 6,    // leader -> worker: the job is over
 };
 
 class Packer {
@@ -77,7 +78,8 @@ public:
 
 private:
     void take(void* to, std::size_t n) {
-        if (pos_ + n > bytes_.size()) throw std::runtime_error("MPI: a message from another rank is truncated");
+        if (pos_ + n > bytes_.size())
+            throw std::runtime_error("MPI: a message from another rank is truncated");
         if (n) std::memcpy(to, bytes_.data() + pos_, n);
         pos_ += n;
     }
@@ -164,14 +166,16 @@ public:
         std::uint64_t batch = 0;
         std::size_t index = 0;
         Evaluation evaluation;
-        double seconds = 0;     // wall time of the evaluation
-        double cpuSeconds = 0;  // CPU time of its thread
+        double queuedSeconds = 0;  // from its arrival to its start (it waited for a thread)
+        double seconds = 0;        // wall time of the evaluation
+        double cpuSeconds = 0;     // CPU time of its thread
         bool failed = false;
         std::string error;
     };
 
     LocalEvaluators(const Experiment& e, int threads) {
-        for (int i = 0; i < std::max(1, threads); ++i) evaluators_.push_back(std::make_unique<RunnerEvaluator>(e));
+        for (int i = 0; i < std::max(1, threads); ++i)
+            evaluators_.push_back(std::make_unique<RunnerEvaluator>(e));
         partNames_ = evaluators_.front()->partNames();
         for (auto& ev : evaluators_) workers_.emplace_back([this, p = ev.get()] { work(*p); });
     }
@@ -189,7 +193,7 @@ public:
     void push(std::uint64_t batch, std::size_t index, std::vector<double> x) {
         {
             std::lock_guard<std::mutex> lock(mutex_);
-            tasks_.push_back({batch, index, std::move(x)});
+            tasks_.push_back({batch, index, std::move(x), Clock::now()});
         }
         taskReady_.notify_one();
     }
@@ -210,6 +214,7 @@ private:
         std::uint64_t batch;
         std::size_t index;
         std::vector<double> x;
+        Clock::time_point queued;
     };
 
     void work(CandidateEvaluator& evaluator) {
@@ -224,6 +229,7 @@ private:
             d.batch = t.batch;
             d.index = t.index;
             const auto start = Clock::now();
+            d.queuedSeconds = std::chrono::duration<double>(start - t.queued).count();
             const double cpuStart = threadCpuSeconds();
             try {
                 d.evaluation = evaluator.evaluate(t.x);
@@ -308,17 +314,16 @@ MpiBatchEvaluator::~MpiBatchEvaluator() {
         // Slots busy: the share of (slots x batch time) spent evaluating; the
         // rest is communication and the wait for a batch's last candidate.
         const double busy = stats_.evaluationSeconds / (concurrency() * std::max(1e-9, stats_.batchSeconds));
-        std::fprintf(stderr,
-                     "mpi: %d ranks, %lld batches, %lld candidates on other ranks and %lld here; "
-                     "per batch %.1f ms of which %.3f ms in MPI calls here; per remote candidate "
-                     "%.3f ms round trip beyond its evaluation; %d slots %.1f %% busy; evaluations "
-                     "got %.0f %% of a core\n",
-                     size_, static_cast<long long>(stats_.batches),
-                     static_cast<long long>(stats_.remoteCandidates),
-                     static_cast<long long>(stats_.localCandidates), 1e3 * stats_.batchSeconds / b,
-                     1e3 * stats_.mpiCallSeconds / b, 1e3 * stats_.remoteOverheadSeconds / remote,
-                     concurrency(), 100 * busy,
-                     100 * stats_.evaluationCpuSeconds / std::max(1e-9, stats_.evaluationSeconds));
+        std::fprintf(
+            stderr,
+            "mpi: %d ranks, %lld batches, %lld candidates on other ranks and %lld here; "
+            "per batch %.1f ms of which %.3f ms in MPI calls here; per remote candidate "
+            "%.3f ms round trip beyond its evaluation; %d slots %.1f %% busy; evaluations "
+            "got %.0f %% of a core\n",
+            size_, static_cast<long long>(stats_.batches), static_cast<long long>(stats_.remoteCandidates),
+            static_cast<long long>(stats_.localCandidates), 1e3 * stats_.batchSeconds / b,
+            1e3 * stats_.mpiCallSeconds / b, 1e3 * stats_.remoteOverheadSeconds / remote, concurrency(),
+            100 * busy, 100 * stats_.evaluationCpuSeconds / std::max(1e-9, stats_.evaluationSeconds));
     }
 }
 
@@ -338,6 +343,7 @@ void MpiBatchEvaluator::evaluate(const std::vector<std::vector<double>>& xs, std
     std::vector<std::vector<InFlight>> inFlight(static_cast<std::size_t>(size_));
     std::size_t next = 0, done = 0;
     int localBusy = 0;
+    const int slots = concurrency();
     Backoff backoff;
     Message m;
     LocalEvaluators::Done d;
@@ -352,10 +358,19 @@ void MpiBatchEvaluator::evaluate(const std::vector<std::vector<double>>& xs, std
     while (done < n) {
         bool progressed = false;
         // Hand out the next candidates: to the other ranks first (their
-        // messages take a moment), then to this rank's threads.
+        // messages take a moment), then to this rank's threads. While more
+        // candidates are left than there are slots, every rank also gets one
+        // beyond its threads, queued, so that a thread that finishes starts
+        // the next candidate at once instead of after a round trip to rank 0;
+        // near the end of the batch none is queued, so that no candidate waits
+        // behind another while a slot elsewhere is free.
+        const auto limit = [&](int r) {
+            return capacity_[static_cast<std::size_t>(r)] +
+                   (n - next > static_cast<std::size_t>(slots) ? 1 : 0);
+        };
         for (int r = 1; r < size_ && next < n; ++r) {
-            auto& slots = inFlight[static_cast<std::size_t>(r)];
-            while (static_cast<int>(slots.size()) < capacity_[static_cast<std::size_t>(r)] && next < n) {
+            auto& held = inFlight[static_cast<std::size_t>(r)];
+            while (static_cast<int>(held.size()) < limit(r) && next < n) {
                 Packer task;
                 task.put<std::uint64_t>(batch);
                 task.put<std::uint64_t>(next);
@@ -364,13 +379,13 @@ void MpiBatchEvaluator::evaluate(const std::vector<std::vector<double>>& xs, std
                     send(comm_, r, kTask, task);
                     return 0;
                 });
-                slots.push_back({next, Clock::now()});
+                held.push_back({next, Clock::now()});
                 ++next;
                 ++stats_.remoteCandidates;
                 progressed = true;
             }
         }
-        while (localBusy < capacity_[0] && next < n) {
+        while (localBusy < limit(0) && next < n) {
             local_->push(batch, next, xs[next]);
             ++next;
             ++localBusy;
@@ -397,20 +412,21 @@ void MpiBatchEvaluator::evaluate(const std::vector<std::vector<double>>& xs, std
             ev.status = u.get<int>();
             ev.cost = u.get<double>();
             ev.parts = u.getDoubles();
+            const double queuedSeconds = u.get<double>();
             const double seconds = u.get<double>();
             const double cpuSeconds = u.get<double>();
             const std::string error = u.getString();
-            auto& slots = inFlight[static_cast<std::size_t>(m.source)];
-            auto it = slots.begin();
-            while (it != slots.end() && it->index != index) ++it;
-            if (resultBatch != batch || index >= n || it == slots.end())
+            auto& held = inFlight[static_cast<std::size_t>(m.source)];
+            auto it = held.begin();
+            while (it != held.end() && it->index != index) ++it;
+            if (resultBatch != batch || index >= n || it == held.end())
                 throw std::logic_error("MPI: rank " + std::to_string(m.source) +
                                        " returned a candidate it was not sent");
             stats_.evaluationSeconds += seconds;
             stats_.evaluationCpuSeconds += cpuSeconds;
-            stats_.remoteOverheadSeconds +=
-                std::max(0.0, std::chrono::duration<double>(received - it->sent).count() - seconds);
-            slots.erase(it);
+            const double roundTrip = std::chrono::duration<double>(received - it->sent).count();
+            stats_.remoteOverheadSeconds += std::max(0.0, roundTrip - queuedSeconds - seconds);
+            held.erase(it);
             out[index] = std::move(ev);
             failed[index] = !error.empty();
             errors[index] = error.empty() ? "" : "rank " + std::to_string(m.source) + ": " + error;
@@ -427,11 +443,11 @@ void MpiBatchEvaluator::evaluate(const std::vector<std::vector<double>>& xs, std
             for (const auto& s : inFlight[static_cast<std::size_t>(r)])
                 if (std::chrono::duration<double>(now - s.sent).count() > timeoutSeconds_) {
                     failed_ = true;
-                    throw std::runtime_error(
-                        "MPI: rank " + std::to_string(r) + " has not returned candidate " +
-                        std::to_string(s.index) + " of batch " + std::to_string(batch) + " within " +
-                        std::to_string(static_cast<long>(timeoutSeconds_)) +
-                        " s (a hung or lost rank; --rank-timeout sets the limit)");
+                    throw std::runtime_error("MPI: rank " + std::to_string(r) +
+                                             " has not returned candidate " + std::to_string(s.index) +
+                                             " of batch " + std::to_string(batch) + " within " +
+                                             std::to_string(static_cast<long>(timeoutSeconds_)) +
+                                             " s (a hung or lost rank; --rank-timeout sets the limit)");
                 }
         if (interrupt_.load()) {
             // Under mpirun a signal reaches every rank (mpirun sends one when
@@ -524,6 +540,7 @@ void serveMpiLeader(MPI_Comm comm, std::vector<JobPart>& parts, int threads) {
             result.put<int>(d.evaluation.status);
             result.put<double>(d.evaluation.cost);
             result.putDoubles(d.evaluation.parts);
+            result.put<double>(d.queuedSeconds);
             result.put<double>(d.seconds);
             result.put<double>(d.cpuSeconds);
             result.putString(d.failed ? (d.error.empty() ? std::string("failed") : d.error) : std::string());
@@ -534,8 +551,10 @@ void serveMpiLeader(MPI_Comm comm, std::vector<JobPart>& parts, int threads) {
             backoff.reset();
             continue;
         }
-        if (local) local->waitFor(backoff.next());
-        else std::this_thread::sleep_for(backoff.next());
+        if (local)
+            local->waitFor(backoff.next());
+        else
+            std::this_thread::sleep_for(backoff.next());
     }
 }
 

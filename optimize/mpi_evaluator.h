@@ -43,11 +43,11 @@ struct MpiStatistics {
     std::int64_t batches = 0;
     std::int64_t localCandidates = 0;
     std::int64_t remoteCandidates = 0;
-    double batchSeconds = 0;        // wall time inside evaluate()
-    double mpiCallSeconds = 0;      // the leader's time inside MPI calls
+    double batchSeconds = 0;           // wall time inside evaluate()
+    double mpiCallSeconds = 0;         // the leader's time inside MPI calls
     double remoteOverheadSeconds = 0;  // per remote candidate: round trip minus its evaluation, summed
-    double evaluationSeconds = 0;   // wall time of the evaluations themselves, on every rank, summed
-    double evaluationCpuSeconds = 0;  // their CPU time (below the wall time when cores are shared)
+    double evaluationSeconds = 0;      // wall time of the evaluations themselves, on every rank, summed
+    double evaluationCpuSeconds = 0;   // their CPU time (below the wall time when cores are shared)
 };
 
 class MpiBatchEvaluator : public BatchEvaluator {

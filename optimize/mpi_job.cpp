@@ -92,7 +92,8 @@ int runOptimizeJobOverMpi(const OptimizeJobOptions& o) {
     // Groups of ranks, each running its share of the optimizations.
     std::size_t batchSize = 1;
     for (const JobPart& p : parts)
-        batchSize = std::max(batchSize, makeOptimizer(p.experiment.optimizer)->candidatesPerBatch(p.experiment.dimension()));
+        batchSize = std::max(
+            batchSize, makeOptimizer(p.experiment.optimizer)->candidatesPerBatch(p.experiment.dimension()));
     const RankGroups plan = planRankGroups(size, threads, batchSize, parts.size());
     const int group = plan.groupOfRank[static_cast<std::size_t>(rank)];
     MPI_Comm comm;
@@ -101,7 +102,9 @@ int runOptimizeJobOverMpi(const OptimizeJobOptions& o) {
     MPI_Comm_rank(comm, &groupRank);
     MPI_Comm_size(comm, &groupSize);
     if (rank == 0 && !o.quiet)
-        std::fprintf(stderr, "mpi: %d ranks x %d thread(s); %zu optimization(s) of up to %zu candidates per batch on %d group(s) of ranks\n",
+        std::fprintf(stderr,
+                     "mpi: %d ranks x %d thread(s); %zu optimization(s) of up to %zu candidates per batch on "
+                     "%d group(s) of ranks\n",
                      size, threads, parts.size(), batchSize, plan.groups);
 
     status = 0;
@@ -109,7 +112,8 @@ int runOptimizeJobOverMpi(const OptimizeJobOptions& o) {
         try {
             for (std::size_t i = static_cast<std::size_t>(group); i < parts.size();
                  i += static_cast<std::size_t>(plan.groups)) {
-                const BatchEvaluatorMaker overRanks = [&, i](const Experiment& e, const std::atomic<bool>& interrupt) {
+                const BatchEvaluatorMaker overRanks = [&, i](const Experiment& e,
+                                                             const std::atomic<bool>& interrupt) {
                     return std::make_unique<MpiBatchEvaluator>(comm, i, e, threads, rankTimeoutFor(o, e),
                                                                interrupt, o.quiet);
                 };

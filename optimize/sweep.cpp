@@ -86,8 +86,7 @@ std::vector<SweepVariant> readSweep(const Config& experiment) {
     return out;
 }
 
-RankGroups planRankGroups(int ranks, int threadsPerRank, std::size_t batchSize,
-                          std::size_t optimizations) {
+RankGroups planRankGroups(int ranks, int threadsPerRank, std::size_t batchSize, std::size_t optimizations) {
     RankGroups plan;
     ranks = std::max(1, ranks);
     threadsPerRank = std::max(1, threadsPerRank);

@@ -41,7 +41,6 @@ struct RankGroups {
     std::vector<int> groupOfRank;  // one entry per rank; ranks of a group are consecutive
     // The group that runs optimization i is i % groups.
 };
-RankGroups planRankGroups(int ranks, int threadsPerRank, std::size_t batchSize,
-                          std::size_t optimizations);
+RankGroups planRankGroups(int ranks, int threadsPerRank, std::size_t batchSize, std::size_t optimizations);
 
 }  // namespace stride

@@ -57,7 +57,8 @@ protected:
     // The reference: a threaded run on one machine, 2 generations of 4.
     static std::string reference() {
         static const std::string best = [] {
-            const CommandResult r = stride("optimize " + kTiny + " -o " + out("threaded") + " --threads 2 --quiet");
+            const CommandResult r =
+                stride("optimize " + kTiny + " -o " + out("threaded") + " --threads 2 --quiet");
             EXPECT_EQ(r.status, 0) << r.err;
             return readText(out("threaded/best.yaml"));
         }();
@@ -72,8 +73,8 @@ protected:
         const std::string err = *dir_ + "/stderr" + std::to_string(++count) + ".txt";
         std::string launcher;
         if (ranks > 0) launcher = "'" + kMpiexec + "' --oversubscribe -np " + std::to_string(ranks) + " ";
-        const std::string cmd = "cd '" + std::string(STRIDE_SOURCE_DIR) + "' && " + env + " " + launcher + "'" +
-                                kExe + "' " + args + " >/dev/null 2>'" + err + "'";
+        const std::string cmd = "cd '" + std::string(STRIDE_SOURCE_DIR) + "' && " + env + " " + launcher +
+                                "'" + kExe + "' " + args + " >/dev/null 2>'" + err + "'";
         const int raw = std::system(cmd.c_str());
         CommandResult r;
         r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
@@ -114,10 +115,11 @@ TEST_F(Mpi, HungRankEndsTheRunWithAClearErrorAndAResumableCheckpoint) {
     const std::string dir = out("hung");
     // Rank 1 stops answering in the second batch; the checkpoint after the first remains.
     CommandResult r = stride("optimize " + kTiny + " -o " + dir + " --rank-timeout 2 --quiet", 2,
-                   "STRIDE_TEST_MPI_FAULT=hang:1:2");
+                             "STRIDE_TEST_MPI_FAULT=hang:1:2");
     EXPECT_NE(r.status, 0);
     EXPECT_NE(r.err.find("rank 1 has not returned candidate"), std::string::npos) << r.err;
-    EXPECT_NE(r.err.find("checkpoint at 4 evaluations, resumes the run with --resume"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("checkpoint at 4 evaluations, resumes the run with --resume"), std::string::npos)
+        << r.err;
     EXPECT_FALSE(fs::exists(dir + "/best.yaml"));  // no result from a broken run
     r = stride("optimize " + kTiny + " -o " + dir + " --resume --threads 1 --quiet");
     ASSERT_EQ(r.status, 0) << r.err;
@@ -126,7 +128,8 @@ TEST_F(Mpi, HungRankEndsTheRunWithAClearErrorAndAResumableCheckpoint) {
 
 TEST_F(Mpi, DeadRankEndsTheRunWithAClearErrorAndAResumableCheckpoint) {
     const std::string dir = out("dead");
-    CommandResult r = stride("optimize " + kTiny + " -o " + dir + " --quiet", 2, "STRIDE_TEST_MPI_FAULT=exit:1:2");
+    CommandResult r =
+        stride("optimize " + kTiny + " -o " + dir + " --quiet", 2, "STRIDE_TEST_MPI_FAULT=exit:1:2");
     EXPECT_NE(r.status, 0);
     // mpirun names the rank that died ("Process name: [[job,1],1]"), and so
     // does stride's rank 0 unless mpirun killed it before it could say so.
@@ -141,15 +144,18 @@ TEST_F(Mpi, DeadRankEndsTheRunWithAClearErrorAndAResumableCheckpoint) {
 }
 
 TEST_F(Mpi, SweepRunsItsVariantsOnGroupsOfRanksWithTheOneMachineResults) {
-    const CommandResult serial = stride("optimize " + kSweep + " -o " + out("sweep_serial") + " --threads 1 --quiet");
+    const CommandResult serial =
+        stride("optimize " + kSweep + " -o " + out("sweep_serial") + " --threads 1 --quiet");
     ASSERT_EQ(serial.status, 0) << serial.err;
     // Batches of 2 and 4 ranks: two groups of 2 ranks, one variant each.
     const CommandResult r = stride("optimize " + kSweep + " -o " + out("sweep_mpi"), 4);
     ASSERT_EQ(r.status, 0) << r.err;
-    EXPECT_NE(r.err.find("2 optimization(s) of up to 2 candidates per batch on 2 group(s)"), std::string::npos)
+    EXPECT_NE(r.err.find("2 optimization(s) of up to 2 candidates per batch on 2 group(s)"),
+              std::string::npos)
         << r.err;
     for (const std::string v : {"vmax_x1.4", "weak_vas"}) {
-        EXPECT_EQ(readText(out("sweep_mpi/" + v + "/best.yaml")), readText(out("sweep_serial/" + v + "/best.yaml")))
+        EXPECT_EQ(readText(out("sweep_mpi/" + v + "/best.yaml")),
+                  readText(out("sweep_serial/" + v + "/best.yaml")))
             << v;
         EXPECT_NE(readText(out("sweep_mpi/" + v + "/summary.yaml")).find("ranks: 2"), std::string::npos) << v;
     }

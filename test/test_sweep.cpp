@@ -56,12 +56,13 @@ std::string errorOf(const std::string& path) {
 
 TEST(Sweep, ExpandsParameterListsAndNamedVariantsInFileOrder) {
     const std::string dir = stride::testing::makeTempDir("sweep");
-    const std::string path = sweepFile(dir,
-                                       "sweep:\n"
-                                       "  - {parameter: vmax, set: [4, 6.5]}\n"
-                                       "  - name: slow_vas\n"
-                                       "    model_changes: [{muscles: [VAS], set: {vmax: 3}}]\n"
-                                       "  - {parameter: specific_tension, scale: [0.7], name: fo, muscles: [GLU]}\n");
+    const std::string path =
+        sweepFile(dir,
+                  "sweep:\n"
+                  "  - {parameter: vmax, set: [4, 6.5]}\n"
+                  "  - name: slow_vas\n"
+                  "    model_changes: [{muscles: [VAS], set: {vmax: 3}}]\n"
+                  "  - {parameter: specific_tension, scale: [0.7], name: fo, muscles: [GLU]}\n");
     const auto variants = stride::readSweep(stride::Config::loadFile(path));
     std::vector<std::string> names;
     for (const auto& v : variants) names.push_back(v.name);
@@ -91,11 +92,13 @@ TEST(Sweep, ScaleMultipliesTheExperimentsValue) {
 
 TEST(Sweep, BadVariantsNameTheFileAndLine) {
     const std::string dir = stride::testing::makeTempDir("sweep_bad");
-    std::string path = sweepFile(dir, "sweep:\n  - {parameter: vmax, set: [4]}\n  - {parameter: vmax, set: [4]}\n");
+    std::string path =
+        sweepFile(dir, "sweep:\n  - {parameter: vmax, set: [4]}\n  - {parameter: vmax, set: [4]}\n");
     std::string err = errorOf(path);
     EXPECT_NE(err.find("a second variant named 'vmax_4'"), std::string::npos) << err;
-    EXPECT_NE(err.find("experiment.yaml:" + std::to_string(stride::testing::lineOf(readText(path), "sweep:") + 2)),
-              std::string::npos)
+    EXPECT_NE(
+        err.find("experiment.yaml:" + std::to_string(stride::testing::lineOf(readText(path), "sweep:") + 2)),
+        std::string::npos)
         << err;
 
     path = sweepFile(dir, "sweep:\n  - name: a/b\n    model_changes: []\n");
@@ -147,7 +150,8 @@ TEST(Sweep, RankGroupsOnlyWhenOneOptimizationCannotUseTheRanks) {
                 EXPECT_LE(*hi - *lo, 1);
                 EXPECT_LE(static_cast<std::size_t>(plan.groups), opts);
                 // A group has at least as many ranks as a batch can use, unless the job has fewer.
-                EXPECT_GE(static_cast<std::size_t>(*lo), std::min<std::size_t>(batch, static_cast<std::size_t>(ranks)));
+                EXPECT_GE(static_cast<std::size_t>(*lo),
+                          std::min<std::size_t>(batch, static_cast<std::size_t>(ranks)));
             }
 }
 
@@ -173,8 +177,10 @@ TEST(Sweep, EachVariantRunsIntoItsOwnDirectoryLikeTheSameSingleExperiment) {
     text = text.substr(0, text.find("sweep:"));
     text.replace(text.find("start: run_solution.yaml"), std::string("start: run_solution.yaml").size(),
                  "start: " + sourcePath("test/data/run_solution.yaml"));
-    text.replace(text.find("  - {muscles: all, set: {vmax: 10}}\n"), std::string("  - {muscles: all, set: {vmax: 10}}\n").size(),
-                 "  - {muscles: all, set: {vmax: 10}}\n  - {muscles: [VAS], scale: {specific_tension: 0.5}}\n");
+    text.replace(
+        text.find("  - {muscles: all, set: {vmax: 10}}\n"),
+        std::string("  - {muscles: all, set: {vmax: 10}}\n").size(),
+        "  - {muscles: all, set: {vmax: 10}}\n  - {muscles: [VAS], scale: {specific_tension: 0.5}}\n");
     std::ofstream(dir + "/single.yaml") << text;
     o.experimentFile = dir + "/single.yaml";
     o.outDir = dir + "/single";
