@@ -6,9 +6,11 @@
 // same experiment file) and evaluate the candidates the leader sends them.
 // The leader evaluates too, on its own threads, while its main thread hands
 // out candidates one at a time to whichever rank or thread is free (dynamic,
-// since simulations differ in cost) and places each result at its
-// candidate's index, so the batch's results, and the whole run, do not depend
-// on how many ranks or threads there are, nor on timing.
+// since simulations differ in cost; each rank holds one more than its threads
+// while the batch has more left than slots, so no thread waits for a round
+// trip) and places each result at its candidate's index, so the batch's
+// results, and the whole run, do not depend on how many ranks or threads
+// there are, nor on timing.
 //
 // Only the main thread of a process calls MPI (MPI_THREAD_FUNNELED). Waits
 // poll with short sleeps instead of MPI's blocking calls, which spin and would
