@@ -43,13 +43,14 @@ private:
     std::abort();  // not reached
 }
 
-// How long a rank may hold a candidate: the option, or a generous multiple of
-// the model's wall-time cap per simulation (a simulation never runs longer).
+// How long a rank may hold a candidate (one it evaluates and one queued
+// behind it): the option, or a generous multiple of the model's CPU-time cap
+// per simulation, so that even oversubscribed cores stay within it.
 double rankTimeoutFor(const OptimizeJobOptions& o, const Experiment& e) {
     if (o.rankTimeout > 0) return o.rankTimeout;
     SimulationSettings s;
     if (e.model.has("simulation")) s = SimulationSettings::fromConfig(e.model["simulation"]);
-    return 60.0 + 3.0 * s.maxWallSeconds;
+    return 60.0 + 10.0 * s.maxCpuSeconds;
 }
 
 }  // namespace

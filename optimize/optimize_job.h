@@ -24,7 +24,7 @@ struct OptimizeJobOptions {
     std::int64_t maxEvaluations = -1;  // -1: the experiment's budget
     double maxSeconds = -1;
     // MPI: seconds a rank may hold a candidate before the run fails as hung;
-    // 0: 60 s plus 3 times the model's wall-time cap per simulation.
+    // 0: 60 s plus 10 times the model's CPU-time cap per simulation.
     double rankTimeout = 0;
     bool quiet = false;
 };
