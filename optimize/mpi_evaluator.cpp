@@ -25,9 +25,9 @@ using Clock = std::chrono::steady_clock;
 // packed bytes (Packer): all ranks run the same binary on machines of one
 // architecture, and doubles travel as their exact bytes.
 enum Tag : int {
-    kJob = 1,    // leader -> worker: part, dimension, part-name count, cost scales
-    kReady = 2,  // worker -> leader: capacity (threads), error text ("" when ready)
-    kTask = 3,   // leader -> worker: batch, index, x
+    kJob = 1,     // leader -> worker: part, dimension, part-name count, cost scales
+    kReady = 2,   // worker -> leader: capacity (threads), error text ("" when ready)
+    kTask = 3,    // leader -> worker: batch, index, x
     kResult = 4,  // worker -> leader: batch, index, Evaluation, seconds queued, seconds and CPU
                   // seconds of the evaluation, error text
     kEndJob = 5,  // leader -> worker: the part is over
@@ -91,6 +91,57 @@ void send(MPI_Comm comm, int to, Tag tag, const Packer& p = Packer()) {
     MPI_Send(p.bytes().data(), static_cast<int>(p.bytes().size()), MPI_BYTE, to, tag, comm);
 }
 
+}  // namespace
+
+// Messages sent without waiting. A blocking MPI_Send of more than a few
+// hundred bytes (a candidate) over shared memory spins until the receiver
+// polls (about 1 ms of CPU each, measured), which the evaluations would pay.
+class Outbox {
+public:
+    explicit Outbox(MPI_Comm comm) : comm_(comm) {}
+    ~Outbox() {
+        if (abandoned_) {
+            // The run failed and is being aborted: a receiver may be gone, so
+            // do not wait; the buffers stay alive for MPI until the end.
+            new std::deque<Pending>(std::move(pending_));
+            return;
+        }
+        flush();
+    }
+    Outbox(const Outbox&) = delete;
+    Outbox& operator=(const Outbox&) = delete;
+
+    void post(int to, int tag, const std::vector<char>& bytes = {}) {
+        pending_.push_back({MPI_REQUEST_NULL, bytes});
+        Pending& m = pending_.back();
+        MPI_Isend(m.bytes.data(), static_cast<int>(m.bytes.size()), MPI_BYTE, to, tag, comm_, &m.request);
+    }
+    // Forget the sends that have completed.
+    void reap() {
+        for (auto it = pending_.begin(); it != pending_.end();) {
+            int done = 0;
+            MPI_Test(&it->request, &done, MPI_STATUS_IGNORE);
+            it = done ? pending_.erase(it) : std::next(it);
+        }
+    }
+    void flush() {
+        for (auto& m : pending_) MPI_Wait(&m.request, MPI_STATUS_IGNORE);
+        pending_.clear();
+    }
+    void abandon() { abandoned_ = true; }
+
+private:
+    struct Pending {
+        MPI_Request request;
+        std::vector<char> bytes;
+    };
+    MPI_Comm comm_;
+    std::deque<Pending> pending_;
+    bool abandoned_ = false;
+};
+
+namespace {
+
 struct Message {
     int source = -1;
     int tag = -1;
@@ -112,13 +163,17 @@ bool receiveIfAny(MPI_Comm comm, int source, Message& m) {
     return true;
 }
 
-// Sleep between polls: short after activity (latency), growing to 1 ms when
-// idle (no core spent on waiting).
+// Sleep between polls: short after activity (latency), growing to `cap` when
+// idle (no core spent on waiting). Each poll costs some microseconds of CPU
+// (MPI's progress engine on cold caches), so a rank that has work queued
+// polls seldom: a message it is waiting for cannot make it idle.
 class Backoff {
 public:
-    std::chrono::microseconds next() {
-        const auto d = delay_;
-        delay_ = std::min(delay_ * 2, std::chrono::microseconds(1000));
+    static constexpr std::chrono::microseconds kShort{1000};  // something may be waiting on us
+    static constexpr std::chrono::microseconds kLong{5000};   // everyone has work queued
+    std::chrono::microseconds next(std::chrono::microseconds cap = kShort) {
+        const auto d = std::min(delay_, cap);
+        delay_ = std::min(delay_ * 2, cap);
         return d;
     }
     void reset() { delay_ = std::chrono::microseconds(20); }
@@ -264,6 +319,7 @@ MpiBatchEvaluator::MpiBatchEvaluator(MPI_Comm comm, std::size_t part, const Expe
                                      double timeoutSeconds, const std::atomic<bool>& interrupt, bool quiet)
     : comm_(comm), timeoutSeconds_(timeoutSeconds), interrupt_(interrupt), quiet_(quiet) {
     MPI_Comm_size(comm_, &size_);
+    outbox_ = std::make_unique<Outbox>(comm_);
     local_ = std::make_unique<LocalEvaluators>(e, threads);
     partNames_ = local_->partNames();
     capacity_.assign(static_cast<std::size_t>(size_), 0);
@@ -273,7 +329,7 @@ MpiBatchEvaluator::MpiBatchEvaluator(MPI_Comm comm, std::size_t part, const Expe
     job.put<std::uint64_t>(e.dimension());
     job.put<std::uint64_t>(partNames_.size());
     job.putDoubles(e.costScales);
-    for (int r = 1; r < size_; ++r) send(comm_, r, kJob, job);
+    for (int r = 1; r < size_; ++r) outbox_->post(r, kJob, job.bytes());
     // Every worker answers, ready or not; the first error is reported.
     std::string error;
     int answered = 1;
@@ -306,8 +362,12 @@ MpiBatchEvaluator::MpiBatchEvaluator(MPI_Comm comm, std::size_t part, const Expe
 }
 
 MpiBatchEvaluator::~MpiBatchEvaluator() {
-    if (!failed_)
-        for (int r = 1; r < size_; ++r) send(comm_, r, kEndJob);
+    if (failed_) {
+        outbox_->abandon();
+    } else {
+        for (int r = 1; r < size_; ++r) outbox_->post(r, kEndJob);
+        outbox_->flush();
+    }
     if (!quiet_ && !failed_ && stats_.batches > 0) {
         const double b = static_cast<double>(stats_.batches);
         const double remote = static_cast<double>(std::max<std::int64_t>(1, stats_.remoteCandidates));
@@ -317,13 +377,19 @@ MpiBatchEvaluator::~MpiBatchEvaluator() {
         std::fprintf(
             stderr,
             "mpi: %d ranks, %lld batches, %lld candidates on other ranks and %lld here; "
-            "per batch %.1f ms of which %.3f ms in MPI calls here; per remote candidate "
+            "per batch %.1f ms (and %.1f ms between batches) of which %.3f ms (%.3f ms of CPU) in MPI calls "
+            "here; per remote candidate "
             "%.3f ms round trip beyond its evaluation; %d slots %.1f %% busy; evaluations "
-            "got %.0f %% of a core\n",
+            "got %.0f %% of a core, %.2f ms of CPU each; %.0f MPI calls per batch\n",
             size_, static_cast<long long>(stats_.batches), static_cast<long long>(stats_.remoteCandidates),
             static_cast<long long>(stats_.localCandidates), 1e3 * stats_.batchSeconds / b,
-            1e3 * stats_.mpiCallSeconds / b, 1e3 * stats_.remoteOverheadSeconds / remote, concurrency(),
-            100 * busy, 100 * stats_.evaluationCpuSeconds / std::max(1e-9, stats_.evaluationSeconds));
+            1e3 * stats_.betweenBatchSeconds / std::max(1.0, b - 1), 1e3 * stats_.mpiCallSeconds / b,
+            1e3 * stats_.mpiCallCpuSeconds / b, 1e3 * stats_.remoteOverheadSeconds / remote, concurrency(),
+            100 * busy, 100 * stats_.evaluationCpuSeconds / std::max(1e-9, stats_.evaluationSeconds),
+            1e3 * stats_.evaluationCpuSeconds /
+                static_cast<double>(
+                    std::max<std::int64_t>(1, stats_.localCandidates + stats_.remoteCandidates)),
+            static_cast<double>(stats_.mpiCalls) / b);
     }
 }
 
@@ -335,6 +401,8 @@ int MpiBatchEvaluator::concurrency() const {
 
 void MpiBatchEvaluator::evaluate(const std::vector<std::vector<double>>& xs, std::vector<Evaluation>& out) {
     const auto batchStart = Clock::now();
+    if (lastBatchEnd_)
+        stats_.betweenBatchSeconds += std::chrono::duration<double>(batchStart - *lastBatchEnd_).count();
     const std::uint64_t batch = ++batch_;
     const std::size_t n = xs.size();
     out.assign(n, Evaluation{});
@@ -348,9 +416,14 @@ void MpiBatchEvaluator::evaluate(const std::vector<std::vector<double>>& xs, std
     Message m;
     LocalEvaluators::Done d;
     double mpiSeconds = 0;
-    auto timed = [&mpiSeconds](auto&& f) {
+    // Wall time in MPI calls is latency (a call may yield the core to the
+    // evaluations); its CPU time is what the calls take from them.
+    auto timed = [&mpiSeconds, this](auto&& f) {
+        ++stats_.mpiCalls;
         const auto t0 = Clock::now();
+        const double cpu0 = threadCpuSeconds();
         auto r = f();
+        stats_.mpiCallCpuSeconds += threadCpuSeconds() - cpu0;
         mpiSeconds += std::chrono::duration<double>(Clock::now() - t0).count();
         return r;
     };
@@ -376,7 +449,7 @@ void MpiBatchEvaluator::evaluate(const std::vector<std::vector<double>>& xs, std
                 task.put<std::uint64_t>(next);
                 task.putDoubles(xs[next]);
                 timed([&] {
-                    send(comm_, r, kTask, task);
+                    outbox_->post(r, kTask, task.bytes());
                     return 0;
                 });
                 held.push_back({next, Clock::now()});
@@ -402,6 +475,10 @@ void MpiBatchEvaluator::evaluate(const std::vector<std::vector<double>>& xs, std
             ++done;
             progressed = true;
         }
+        timed([&] {
+            outbox_->reap();
+            return 0;
+        });
         while (timed([&] { return receiveIfAny(comm_, MPI_ANY_SOURCE, m); })) {
             if (m.tag != kResult) throw std::logic_error("MPI: unexpected message during a batch");
             const auto received = Clock::now();
@@ -464,11 +541,22 @@ void MpiBatchEvaluator::evaluate(const std::vector<std::vector<double>>& xs, std
                                          " (the job was cancelled, or mpirun ended it because a rank died)");
             }
         }
-        local_->waitFor(backoff.next());
+        // Local results wake the wait at once; remote ones are polled for,
+        // seldom while every rank still has a candidate queued behind the
+        // one it evaluates (its result only refills the queue) or while no
+        // other rank holds any.
+        bool waitingOnRemote = false;
+        for (int r = 1; r < size_; ++r) {
+            const auto held = inFlight[static_cast<std::size_t>(r)].size();
+            if (held > 0 && static_cast<int>(held) <= capacity_[static_cast<std::size_t>(r)])
+                waitingOnRemote = true;
+        }
+        local_->waitFor(backoff.next(waitingOnRemote ? Backoff::kShort : Backoff::kLong));
     }
     ++stats_.batches;
     stats_.mpiCallSeconds += mpiSeconds;
-    stats_.batchSeconds += std::chrono::duration<double>(Clock::now() - batchStart).count();
+    lastBatchEnd_ = Clock::now();
+    stats_.batchSeconds += std::chrono::duration<double>(*lastBatchEnd_ - batchStart).count();
     // The lowest index, so the error reported does not depend on timing.
     for (std::size_t i = 0; i < n; ++i)
         if (failed[i]) throw std::runtime_error(errors[i]);
@@ -490,71 +578,87 @@ void serveMpiLeader(MPI_Comm comm, std::vector<JobPart>& parts, int threads) {
     Backoff backoff;
     Message m;
     LocalEvaluators::Done d;
-    for (;;) {
-        bool progressed = false;
-        while (receiveIfAny(comm, 0, m)) {
-            progressed = true;
-            Unpacker u(m.bytes);
-            if (m.tag == kQuit) return;
-            if (m.tag == kEndJob) {
-                local.reset();
-            } else if (m.tag == kJob) {
-                local.reset();
-                std::string error;
-                try {
-                    const auto part = static_cast<std::size_t>(u.get<std::uint64_t>());
-                    const auto dimension = u.get<std::uint64_t>();
-                    const auto partNames = u.get<std::uint64_t>();
-                    if (part >= parts.size())
-                        throw std::runtime_error("the leader started optimization " + std::to_string(part) +
-                                                 " of " + std::to_string(parts.size()));
-                    Experiment& e = parts[part].experiment;
-                    e.costScales = u.getDoubles();
-                    local = std::make_unique<LocalEvaluators>(e, threads);
-                    if (dimension != e.dimension() || partNames != local->partNames().size())
-                        throw std::runtime_error("this rank read another problem from " + e.file +
-                                                 " (are all ranks given the same files?)");
-                } catch (const std::exception& ex) {
+    int held = 0;  // candidates received and not yet answered
+    Outbox outbox(comm);
+    try {
+        for (;;) {
+            outbox.reap();
+            bool progressed = false;
+            while (receiveIfAny(comm, 0, m)) {
+                progressed = true;
+                Unpacker u(m.bytes);
+                if (m.tag == kQuit) return;
+                if (m.tag == kEndJob) {
                     local.reset();
-                    error = ex.what();
+                    held = 0;
+                } else if (m.tag == kJob) {
+                    local.reset();
+                    held = 0;
+                    std::string error;
+                    try {
+                        const auto part = static_cast<std::size_t>(u.get<std::uint64_t>());
+                        const auto dimension = u.get<std::uint64_t>();
+                        const auto partNames = u.get<std::uint64_t>();
+                        if (part >= parts.size())
+                            throw std::runtime_error("the leader started optimization " +
+                                                     std::to_string(part) + " of " +
+                                                     std::to_string(parts.size()));
+                        Experiment& e = parts[part].experiment;
+                        e.costScales = u.getDoubles();
+                        local = std::make_unique<LocalEvaluators>(e, threads);
+                        if (dimension != e.dimension() || partNames != local->partNames().size())
+                            throw std::runtime_error("this rank read another problem from " + e.file +
+                                                     " (are all ranks given the same files?)");
+                    } catch (const std::exception& ex) {
+                        local.reset();
+                        error = ex.what();
+                    }
+                    Packer ready;
+                    ready.put<int>(local ? local->threads() : 0);
+                    ready.putString(error);
+                    outbox.post(0, kReady, ready.bytes());
+                } else if (m.tag == kTask) {
+                    const auto batch = u.get<std::uint64_t>();
+                    if (fault.kind != Fault::None && fault.rank == worldRank && batch == fault.batch) {
+                        if (fault.kind == Fault::Exit) std::_Exit(3);
+                        for (;;) ::sleep(1);
+                    }
+                    const auto index = static_cast<std::size_t>(u.get<std::uint64_t>());
+                    if (!local) throw std::logic_error("MPI: a candidate arrived before its optimization");
+                    local->push(batch, index, u.getDoubles());
+                    ++held;
                 }
-                Packer ready;
-                ready.put<int>(local ? local->threads() : 0);
-                ready.putString(error);
-                send(comm, 0, kReady, ready);
-            } else if (m.tag == kTask) {
-                const auto batch = u.get<std::uint64_t>();
-                if (fault.kind != Fault::None && fault.rank == worldRank && batch == fault.batch) {
-                    if (fault.kind == Fault::Exit) std::_Exit(3);
-                    for (;;) ::sleep(1);
-                }
-                const auto index = static_cast<std::size_t>(u.get<std::uint64_t>());
-                if (!local) throw std::logic_error("MPI: a candidate arrived before its optimization");
-                local->push(batch, index, u.getDoubles());
             }
+            while (local && local->pop(d)) {
+                Packer result;
+                result.put<std::uint64_t>(d.batch);
+                result.put<std::uint64_t>(d.index);
+                result.put<int>(d.evaluation.status);
+                result.put<double>(d.evaluation.cost);
+                result.putDoubles(d.evaluation.parts);
+                result.put<double>(d.queuedSeconds);
+                result.put<double>(d.seconds);
+                result.put<double>(d.cpuSeconds);
+                result.putString(d.failed ? (d.error.empty() ? std::string("failed") : d.error)
+                                          : std::string());
+                outbox.post(0, kResult, result.bytes());
+                --held;
+                progressed = true;
+            }
+            if (progressed) {
+                backoff.reset();
+                continue;
+            }
+            // With a candidate queued behind its threads' ones, this rank needs
+            // nothing from the leader soon; local results wake the wait at once.
+            if (local)
+                local->waitFor(backoff.next(held > local->threads() ? Backoff::kLong : Backoff::kShort));
+            else
+                std::this_thread::sleep_for(backoff.next());
         }
-        while (local && local->pop(d)) {
-            Packer result;
-            result.put<std::uint64_t>(d.batch);
-            result.put<std::uint64_t>(d.index);
-            result.put<int>(d.evaluation.status);
-            result.put<double>(d.evaluation.cost);
-            result.putDoubles(d.evaluation.parts);
-            result.put<double>(d.queuedSeconds);
-            result.put<double>(d.seconds);
-            result.put<double>(d.cpuSeconds);
-            result.putString(d.failed ? (d.error.empty() ? std::string("failed") : d.error) : std::string());
-            send(comm, 0, kResult, result);
-            progressed = true;
-        }
-        if (progressed) {
-            backoff.reset();
-            continue;
-        }
-        if (local)
-            local->waitFor(backoff.next());
-        else
-            std::this_thread::sleep_for(backoff.next());
+    } catch (...) {
+        outbox.abandon();  // the job is about to be aborted: do not wait on the leader
+        throw;
     }
 }
 

@@ -29,6 +29,7 @@
 #include <cstddef>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,7 @@
 namespace stride {
 
 class LocalEvaluators;
+class Outbox;
 
 // What the leader measured of the communication, for the benchmark and the
 // report at the end of a run.
@@ -46,7 +48,10 @@ struct MpiStatistics {
     std::int64_t localCandidates = 0;
     std::int64_t remoteCandidates = 0;
     double batchSeconds = 0;           // wall time inside evaluate()
+    double betweenBatchSeconds = 0;    // and between its calls (the optimizer, files)
     double mpiCallSeconds = 0;         // the leader's time inside MPI calls
+    double mpiCallCpuSeconds = 0;      // the CPU time of those calls
+    std::int64_t mpiCalls = 0;         // and their number
     double remoteOverheadSeconds = 0;  // per remote candidate: round trip minus its evaluation, summed
     double evaluationSeconds = 0;      // wall time of the evaluations themselves, on every rank, summed
     double evaluationCpuSeconds = 0;   // their CPU time (below the wall time when cores are shared)
@@ -83,10 +88,12 @@ private:
     const std::atomic<bool>& interrupt_;
     bool quiet_;
     bool failed_ = false;
+    std::unique_ptr<Outbox> outbox_;
     std::unique_ptr<LocalEvaluators> local_;
     std::vector<int> capacity_;  // per rank (index 0: the leader's threads)
     std::vector<std::string> partNames_;
     std::uint64_t batch_ = 0;
+    std::optional<std::chrono::steady_clock::time_point> lastBatchEnd_;
     MpiStatistics stats_;
 };
 

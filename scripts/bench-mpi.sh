@@ -28,7 +28,7 @@ for rep in $(seq "$reps"); do
     # final simulation of the best): candidates / (batches x ms per batch).
     rate=$(echo "$stats" | awk '{for (i = 1; i <= NF; i++) { if ($(i+1) == "batches,") b = $i;
       if ($(i+1) == "candidates") r = $i; if ($(i+1) == "here;" && $(i-1) == "and") l = $i;
-      if ($i == "per" && $(i+1) == "batch") ms = $(i+2) } printf "%.3f", (r + l) / (b * ms / 1000)}')
+      if ($i == "per" && $(i+1) == "batch" && ms == "") ms = $(i+2) } printf "%.3f", (r + l) / (b * ms / 1000)}')
     # On a shared machine the evaluations get only part of a core; what they
     # would do with whole cores (an estimate): rate / that share.
     share=$(echo "$stats" | sed -n 's/.*got \([0-9.]*\) % of a core.*/\1/p')

@@ -45,6 +45,19 @@ protected:
         setenv("OMPI_MCA_btl_vader_single_copy_mechanism", "none", 0);
         setenv("OMPI_MCA_oob_tcp_if_include", "lo", 0);
         setenv("OMPI_MCA_rmaps_base_oversubscribe", "1", 0);
+        // Sanitized builds: Open MPI (not instrumented) keeps memory until
+        // exit; suppress its reports (these variables do nothing otherwise).
+        const char* lsan = std::getenv("LSAN_OPTIONS");
+        const std::string suppressions = std::string(lsan ? lsan : "") + (lsan && *lsan ? ":" : "") +
+                                         "suppressions=" + std::string(STRIDE_SOURCE_DIR) +
+                                         "/test/lsan_openmpi.supp";
+        setenv("LSAN_OPTIONS", suppressions.c_str(), 1);
+        // Frame-pointer unwinding cannot walk Open MPI's frames, so its
+        // allocations would not be recognized as its own.
+        const char* asan = std::getenv("ASAN_OPTIONS");
+        const std::string asanOptions =
+            std::string(asan ? asan : "") + (asan && *asan ? ":" : "") + "fast_unwind_on_malloc=0";
+        setenv("ASAN_OPTIONS", asanOptions.c_str(), 1);
         std::string tmpl = (fs::temp_directory_path() / "stride_test_mpi_XXXXXX").string();
         ASSERT_NE(::mkdtemp(tmpl.data()), nullptr);
         dir_ = new std::string(tmpl);
