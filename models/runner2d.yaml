@@ -134,6 +134,12 @@ muscle_defaults:
   tau_deact: [90.0, -0.56]    # [ms] tau_deact = c0 + c1 FT%
   activation_min: 0.01        # a_min where activation divides
   path_length_scale: 0.922222 # 1.66 m / 1.80 m: the path polynomials are for the 1.80 m model
+  # Removal study (study 2): switch one muscle property off, e.g. in an experiment's
+  # model_changes `{muscles: all, set: {force_velocity: false}}`.
+  force_velocity: true        # false: F_CE = a Fo F_iso at any CC velocity
+  activation_dynamics: true   # false: a = u
+  force_length: true          # false: F_iso = 1 at any length
+  elastic_sec: true           # false: rigid SEC, L_CE = L_MT - Ls
   energetics:                 # Umberger et al. 2003 with the 2010 changes
     aerobic_scale: 1.5        # S: 1.5 aerobic (running), 1.0 anaerobic (sprinting)
     am_ft_coeff: 1.28         # h_AM = (am_ft_coeff FT% + am_const) A^am_exponent

@@ -10,5 +10,6 @@ target_include_directories(stride_muscle_physics PUBLIC $<BUILD_INTERFACE:${PROJ
 target_link_libraries(stride_muscle_physics PUBLIC stride_common)
 
 # The Simbody element (HillMuscle) lives in stride_model.
-target_sources(stride_model PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/hill_muscle.cpp)
+target_sources(stride_model PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/hill_muscle.cpp
+                                    ${CMAKE_CURRENT_SOURCE_DIR}/joint_torque_actuator.cpp)
 target_link_libraries(stride_model PUBLIC stride_muscle_physics)

@@ -65,7 +65,8 @@ const std::vector<std::string>& hillMuscleKeys() {
         "specific_tension", "density", "fl_width", "fl_floor", "vmax", "a_rel_base", "a_rel_ft",
         "fv_activation_scaling", "fv_activation_factor", "fv_umberger_exponent", "ecc_plateau",
         "ecc_slope_factor", "ecc_break", "sec_strain_at_fo", "tau_act", "tau_deact",
-        "activation_min", "path_length_scale", "energetics"};
+        "activation_min", "path_length_scale", "energetics", "force_velocity", "activation_dynamics",
+        "force_length", "elastic_sec"};
     return keys;
 }
 
@@ -142,6 +143,18 @@ HillMuscleDefinition readHillMuscle(const Config& m) {
     p.activationMin = openRange(m, "activation_min", 0.0, 1.0);
 
     p.energetics = readEnergetics(m["energetics"]);
+
+    // Removal-study switches (optional, default true: the full model).
+    p.forceVelocity = m.boolean("force_velocity", true);
+    p.activationDynamics = m.boolean("activation_dynamics", true);
+    p.forceLength = m.boolean("force_length", true);
+    p.elasticTendon = m.boolean("elastic_sec", true);
+    // Without force-velocity an elastic SEC's CC length follows from
+    // F_SE = a Fo F_iso, whose rate needs da/dt; with a = u that would be the
+    // excitation's time derivative, which the element does not have.
+    if (!p.forceVelocity && !p.activationDynamics && p.elasticTendon)
+        m.failAt("force_velocity",
+                 "force_velocity: false with activation_dynamics: false needs elastic_sec: false");
 
     const double lengthScale = m.positive("path_length_scale");
     const Config path = m["path"];

@@ -8,6 +8,7 @@
 #include "model/controls.h"
 #include "model/runner_model.h"
 #include "musclemodel/hill_config.h"
+#include "musclemodel/joint_torque_actuator.h"
 
 namespace stride {
 
@@ -57,25 +58,53 @@ void HillMuscle::realizePosition(const SimTK::State& s) const {
         pos.lengthGradient[j] = dLdt[j] * coordinates_[j].userSign;
 }
 
+double HillMuscle::pathVelocity(const SimTK::State& s) const {
+    const PositionValues& pos = position(s);
+    double v = 0;
+    for (std::size_t j = 0; j < coordinates_.size(); ++j) v += pos.lengthGradient[j] * s.getU()[coordinates_[j].u];
+    return v;
+}
+
 void HillMuscle::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>&,
                            SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector& mobilityForces) const {
     const PositionValues& pos = position(s);
     const SimTK::Vector& z = s.getZ(forces_);
-    const double a = z[zStart_];
-    const double L = z[zStart_ + 1];
+    const double aState = z[zStart_];
     // The controls keep u in [0, 1]; the clamp guards the activation ODE and
     // the energetics against an out-of-range node value.
     const double u = std::min(1.0, std::max(0.0, controls_.excitation(s, channel_, phaseShift_)));
+    // Without activation dynamics a = u, and the activation state is unused.
+    const double a = p_.activationDynamics ? aState : u;
 
     DynamicsValues& d = Value<DynamicsValues>::updDowncast(s.updCacheEntry(forces_, dynamicsCache_));
     d.excitation = u;
     d.activation = a;
-    d.fiberLength = L;
-    d.activationRate = hill::activationRate(p_, u, a);
-    d.tendonForce = hill::tendonForce(p_, pos.mtLength, L);
-    d.tendonStrain = hill::tendonStrain(p_, pos.mtLength, L);
-    d.forceLength = hill::forceLength(p_, L / p_.optimalFiberLength);
-    d.fiberVelocity = hill::fiberVelocity(p_, d.tendonForce, a, L);
+    d.activationRate = hill::activationRate(p_, u, aState);
+    if (!p_.elasticTendon) {
+        // Rigid SEC: L_CE follows the path, the force follows from the CC's
+        // length and velocity. The L_CE state tracks the path (its rate is the
+        // path velocity) but the force never reads it, so it cannot drift.
+        d.fiberLength = pos.mtLength - p_.tendonSlackLength;
+        d.fiberVelocity = pathVelocity(s);
+        d.tendonForce = hill::fiberForce(p_, d.fiberVelocity, a, d.fiberLength);
+        d.tendonStrain = 0;
+    } else if (!p_.forceVelocity) {
+        // No force-velocity: the CC carries a Fo F_iso whatever its velocity,
+        // so L_CE is the isometric root at every instant; the state tracks it.
+        const hill::IsometricFiberMotion iso =
+            hill::isometricFiberMotion(p_, pos.mtLength, pathVelocity(s), a, d.activationRate);
+        d.fiberLength = iso.fiberLength;
+        d.fiberVelocity = iso.fiberVelocity;
+        d.tendonForce = iso.force;
+        d.tendonStrain = hill::tendonStrain(p_, pos.mtLength, iso.fiberLength);
+    } else {
+        const double L = z[zStart_ + 1];
+        d.fiberLength = L;
+        d.tendonForce = hill::tendonForce(p_, pos.mtLength, L);
+        d.tendonStrain = hill::tendonStrain(p_, pos.mtLength, L);
+        d.fiberVelocity = hill::fiberVelocity(p_, d.tendonForce, a, L);
+    }
+    d.forceLength = hill::forceLength(p_, d.fiberLength / p_.optimalFiberLength);
 
     SimTK::Vector& zdot = s.updZDot(forces_);
     zdot[zStart_] = d.activationRate;
@@ -114,14 +143,60 @@ void HillMuscle::addImplicitJacobians(const SimTK::State& s, const SimTK::Simbod
     const int za = s.getZStart(forces_) + zStart_;
     const int zl = za + 1;
     jac.dzdotDz[za] += hill::activationRateSlope(p_, d.excitation);
+    double hessian[hill::MusclePathPolynomial::kMaxCoordinates][hill::MusclePathPolynomial::kMaxCoordinates];
+    path_.hessian(hessian);
+    const std::size_t n = coordinates_.size();
+    auto curvature = [&](std::size_t j, std::size_t k) {
+        return hessian[j][k] * coordinates_[j].userSign * coordinates_[k].userSign;
+    };
+    // d(dL_MT/dt)/dq_k = sum_i d2L/dq_i dq_k u_i.
+    double pathVelocityDq[hill::MusclePathPolynomial::kMaxCoordinates] = {0, 0};
+    for (std::size_t k = 0; k < n; ++k)
+        for (std::size_t i = 0; i < n; ++i) pathVelocityDq[k] += curvature(i, k) * s.getU()[coordinates_[i].u];
+
+    if (!p_.elasticTendon || !p_.forceVelocity) {
+        // The force is a function of (L_MT, dL_MT/dt, a); the L_CE state only
+        // tracks the CC length (its rate does not depend on it).
+        double dFdL = 0, dFdv = 0, dFda = 0, dvdL = 0, dvdv = 0;
+        if (!p_.elasticTendon) {
+            const hill::FiberForcePartials f =
+                hill::fiberForcePartials(p_, d.fiberVelocity, d.activation, d.fiberLength);
+            dFdL = f.dFiberLength;  // dL_CE/dL_MT = 1
+            dFdv = f.dVelocity;
+            if (p_.activationDynamics) {
+                const double h = 1e-7;
+                dFda = (hill::fiberForce(p_, d.fiberVelocity, d.activation + h, d.fiberLength) -
+                        hill::fiberForce(p_, d.fiberVelocity, d.activation - h, d.fiberLength)) / (2 * h);
+            }
+            dvdv = 1;  // v_CE = dL_MT/dt
+        } else {
+            const hill::IsometricFiberMotion iso =
+                hill::isometricFiberMotion(p_, pos.mtLength, pathVelocity(s), d.activation, d.activationRate);
+            dFdL = iso.dForceDmtLength;
+            dFda = p_.activationDynamics ? iso.dForceDactivation : 0.0;
+            dvdL = iso.dVelocityDmtLength;
+            dvdv = iso.dVelocityDmtVelocity;
+        }
+        for (std::size_t j = 0; j < n; ++j) {
+            const HillPathCoordinate& cj = coordinates_[j];
+            const double Gj = pos.lengthGradient[j];
+            jac.dQdz(cj.u, za) -= Gj * dFda;
+            jac.dzdotDq(zl, cj.q) += dvdL * Gj + dvdv * pathVelocityDq[j];
+            for (std::size_t k = 0; k < n; ++k) {
+                const HillPathCoordinate& ck = coordinates_[k];
+                const double Gk = pos.lengthGradient[k];
+                jac.dQdu(cj.u, ck.u) -= Gj * dFdv * Gk;
+                jac.dQdq(cj.u, ck.q) -= Gj * (dFdL * Gk + dFdv * pathVelocityDq[k]) + d.tendonForce * curvature(j, k);
+            }
+        }
+        return;
+    }
+
     jac.dzdotDz[zl] += hill::fiberVelocityLengthJacobian(p_, pos.mtLength, d.activation, d.fiberLength);
     // F_SE(L_MT - L_CE): dF/dL_MT = -dF/dL_CE = kT.
     const double kT = -hill::tendonForceFiberSlope(p_, pos.mtLength, d.fiberLength);
     const hill::FiberVelocityPartials v =
         hill::fiberVelocityPartials(p_, d.tendonForce, d.activation, d.fiberLength);
-    double hessian[hill::MusclePathPolynomial::kMaxCoordinates][hill::MusclePathPolynomial::kMaxCoordinates];
-    path_.hessian(hessian);
-    const std::size_t n = coordinates_.size();
     for (std::size_t j = 0; j < n; ++j) {
         const HillPathCoordinate& cj = coordinates_[j];
         // Q_j = -F_SE G_j, G_j = dL_MT/dq_j.
@@ -129,22 +204,29 @@ void HillMuscle::addImplicitJacobians(const SimTK::State& s, const SimTK::Simbod
         jac.dzdotDq(zl, cj.q) += v.dForce * kT * pos.lengthGradient[j];
         for (std::size_t k = 0; k < n; ++k) {
             const HillPathCoordinate& ck = coordinates_[k];
-            const double curvature = hessian[j][k] * cj.userSign * ck.userSign;
             jac.dQdq(cj.u, ck.q) -= kT * pos.lengthGradient[j] * pos.lengthGradient[k] +
-                                    d.tendonForce * curvature;
+                                    d.tendonForce * curvature(j, k);
         }
     }
 }
 
 SimTK::Real HillMuscle::calcPotentialEnergy(const SimTK::State& s) const {
+    if (!p_.elasticTendon) return 0.0;  // a rigid SEC stores nothing
     const double stretch =
         position(s).mtLength - fiberLength(s) - p_.tendonSlackLength;
     return stretch > 0 ? p_.tendonStiffness * stretch * stretch * stretch / 3.0 : 0.0;
 }
 
-double HillMuscle::activation(const SimTK::State& s) const { return s.getZ(forces_)[zStart_]; }
+double HillMuscle::activation(const SimTK::State& s) const {
+    if (!p_.activationDynamics)
+        return std::min(1.0, std::max(0.0, controls_.excitation(s, channel_, phaseShift_)));
+    return s.getZ(forces_)[zStart_];
+}
 
 double HillMuscle::fiberLength(const SimTK::State& s) const {
+    // Where L_CE is algebraic the state only tracks it; the value is the algebraic one.
+    if (!p_.elasticTendon) return position(s).mtLength - p_.tendonSlackLength;
+    if (!p_.forceVelocity) return hill::isometricFiberLength(p_, position(s).mtLength, activation(s)).fiberLength;
     return s.getZ(forces_)[zStart_ + 1];
 }
 
@@ -155,6 +237,7 @@ void HillMuscle::setFiberLength(SimTK::State& s, double lce) const {
 }
 
 double HillMuscle::isometricFiberLength(const SimTK::State& s, double a) const {
+    if (!p_.elasticTendon) return position(s).mtLength - p_.tendonSlackLength;
     return hill::isometricFiberLength(p_, position(s).mtLength, a).fiberLength;
 }
 
@@ -216,6 +299,9 @@ void buildHillMuscles(const Config& element, BuildContext& ctx) {
 
 }  // namespace
 
-void registerMuscleElements() { registerForceElement("HillMuscle", &buildHillMuscles); }
+void registerMuscleElements() {
+    registerForceElement("HillMuscle", &buildHillMuscles);
+    registerJointTorqueActuators();
+}
 
 }  // namespace stride

@@ -3,6 +3,10 @@
 // caches the path length and its q-derivatives at Stage::Position, and in
 // calcForce writes the Z derivatives, a Stage::Dynamics cache of everything
 // it reports, and the generalized forces tau_q = -F_SE dL_MT/dq.
+// The removal-study options (HillParameters: no force-velocity, a = u, no
+// force-length, rigid SEC) keep both states: where a quantity is algebraic
+// (a = u; L_CE of a rigid SEC or of a CC without force-velocity) the element
+// computes it from the path and the controls, and the state only tracks it.
 #pragma once
 #include <Simbody.h>
 
@@ -122,6 +126,8 @@ public:
     void setForceIndex(SimTK::ForceIndex i) { forceIndex_ = i; }
 
 private:
+    // dL_MT/dt = sum_j dL/dq_j u_j at a State realized to Velocity.
+    double pathVelocity(const SimTK::State& s) const;
     std::string group_, side_, name_;
     double pcsa_;
     hill::HillParameters p_;

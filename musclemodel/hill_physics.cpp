@@ -31,9 +31,51 @@ inline double valueOf(const Dual& x) { return x.v; }
 
 template <class T>
 T forceLengthT(const HillParameters& p, const T& lce) {
+    if (!p.forceLength) return T(1.0);
     const T x = (lce - T(1.0)) / T(p.flWidth);
     const T f = T(1.0) - x * x;
     return valueOf(f) > p.flFloor ? f : T(p.flFloor);
+}
+
+// The force-velocity curve's constants at one activation and length.
+template <class T>
+struct FvCurve {
+    T Fiso, aR;
+    double bR = 0;
+    // Eccentric hyperbola v/(-Lo) = c1 / (f + c2) + c3 and its break point.
+    T c1, c2, c3, fBreak;
+};
+
+template <class T>
+FvCurve<T> fvCurveT(const HillParameters& p, double a, const T& fiberLength) {
+    FvCurve<T> c;
+    const T lce = fiberLength / T(p.optimalFiberLength);
+    c.Fiso = forceLengthT(p, lce);
+    c.aR = T(p.aRel);
+    c.bR = p.bRel;
+    switch (p.fvScaling) {
+        case FvActivationScaling::VanSoest1993:
+            c.bR *= std::min(1.0, p.fvActivationFactor * a);
+            break;
+        case FvActivationScaling::Umberger2003:
+            c.aR = c.aR * T(std::pow(a, p.fvUmbergerExponent));
+            break;
+        case FvActivationScaling::None:
+            break;
+    }
+    // Beyond optimal length a_R shrinks with F_iso so that the unloaded
+    // shortening velocity stays vmax Lo (van Soest & Bobbert 1993).
+    if (valueOf(lce) > 1.0) c.aR = c.aR * c.Fiso;
+    // Eccentric hyperbola through v = 0 at f = F_iso with 1/S_f of the
+    // concentric dv/df there (S_f times the dF/dv), asymptote C_ecc F_iso.
+    const double C = p.eccPlateau;
+    const double k = 1.0 - C;
+    const T D = T(p.eccSlopeFactor) * (c.Fiso + c.aR);
+    c.c1 = T(c.bR * k * k) * c.Fiso * c.Fiso / D;
+    c.c2 = T(-C) * c.Fiso;
+    c.c3 = T(-c.bR * k) * c.Fiso / D;
+    c.fBreak = T(p.eccBreak * C) * c.Fiso;
+    return c;
 }
 
 template <class T>
@@ -41,48 +83,41 @@ T fiberVelocityT(const HillParameters& p, const T& tendonForce, double activatio
                  const T& fiberLength) {
     const double a = std::max(activation, p.activationMin);
     const double Lo = p.optimalFiberLength;
-    const T lce = fiberLength / T(Lo);
-    const T Fiso = forceLengthT(p, lce);
-
-    T aR(p.aRel);
-    double bR = p.bRel;
-    switch (p.fvScaling) {
-        case FvActivationScaling::VanSoest1993:
-            bR *= std::min(1.0, p.fvActivationFactor * a);
-            break;
-        case FvActivationScaling::Umberger2003:
-            aR = aR * T(std::pow(a, p.fvUmbergerExponent));
-            break;
-        case FvActivationScaling::None:
-            break;
-    }
-    // Beyond optimal length a_R shrinks with F_iso so that the unloaded
-    // shortening velocity stays vmax Lo (van Soest & Bobbert 1993).
-    if (valueOf(lce) > 1.0) aR = aR * Fiso;
-
+    const FvCurve<T> c = fvCurveT(p, a, fiberLength);
     const T f = tendonForce / T(a * p.maxIsometricForce);
-    if (valueOf(f) <= valueOf(Fiso)) {
-        return T(-Lo) * ((Fiso + aR) * T(bR) / (f + aR) - T(bR));
+    if (valueOf(f) <= valueOf(c.Fiso)) {
+        return T(-Lo) * ((c.Fiso + c.aR) * T(c.bR) / (f + c.aR) - T(c.bR));
     }
-
-    // Eccentric hyperbola through v = 0 at f = F_iso with 1/S_f of the
-    // concentric dv/df there (S_f times the dF/dv), asymptote C_ecc F_iso.
-    const double C = p.eccPlateau;
-    const double k = 1.0 - C;
-    const T D = T(p.eccSlopeFactor) * (Fiso + aR);
-    const T c1 = T(bR * k * k) * Fiso * Fiso / D;
-    const T c2 = T(-C) * Fiso;
-    const T c3 = T(-bR * k) * Fiso / D;
-    const T fBreak = T(p.eccBreak * C) * Fiso;
-    if (valueOf(f) <= valueOf(fBreak)) {
-        return T(-Lo) * (c1 / (f + c2) + c3);
+    if (valueOf(f) <= valueOf(c.fBreak)) {
+        return T(-Lo) * (c.c1 / (f + c.c2) + c.c3);
     }
     // Straight line with the break point's value and slope: any force gives a
     // finite velocity.
-    const T gap = fBreak + c2;
-    const T vBreak = T(-Lo) * (c1 / gap + c3);
-    const T slope = T(Lo) * c1 / (gap * gap);
-    return vBreak + slope * (f - fBreak);
+    const T gap = c.fBreak + c.c2;
+    const T vBreak = T(-Lo) * (c.c1 / gap + c.c3);
+    const T slope = T(Lo) * c.c1 / (gap * gap);
+    return vBreak + slope * (f - c.fBreak);
+}
+
+// fiberVelocityT solved for the force, branch by branch.
+template <class T>
+T fiberForceT(const HillParameters& p, const T& velocity, double activation, const T& fiberLength) {
+    const double a = std::max(activation, p.activationMin);
+    const double Lo = p.optimalFiberLength;
+    const T scale(a * p.maxIsometricForce);
+    const FvCurve<T> c = fvCurveT(p, a, fiberLength);
+    if (!p.forceVelocity) return scale * c.Fiso;
+    const T w = -velocity / T(Lo);  // shortening velocity [1/s]
+    if (valueOf(velocity) <= 0) {
+        // f + a_R = (F_iso + a_R) b_R / (b_R + w); no pull beyond the unloaded speed.
+        const T f = (c.Fiso + c.aR) * T(c.bR) / (T(c.bR) + w) - c.aR;
+        return valueOf(f) > 0 ? scale * f : T(0.0);
+    }
+    const T gap = c.fBreak + c.c2;
+    const T vBreak = T(-Lo) * (c.c1 / gap + c.c3);
+    if (valueOf(velocity) <= valueOf(vBreak)) return scale * (c.c1 / (w - c.c3) - c.c2);
+    const T slope = T(Lo) * c.c1 / (gap * gap);
+    return scale * (c.fBreak + (velocity - vBreak) / slope);
 }
 
 }  // namespace
@@ -94,12 +129,14 @@ double forceLengthSlope(const HillParameters& p, double lce) {
 }
 
 double activationRate(const HillParameters& p, double u, double a) {
+    if (!p.activationDynamics) return 0.0;
     const double c2 = 1.0 / p.tauDeact;
     const double c1 = 1.0 / p.tauAct - c2;
     return (u - a) * (c1 * u + c2);
 }
 
 double activationRateSlope(const HillParameters& p, double u) {
+    if (!p.activationDynamics) return 0.0;
     const double c2 = 1.0 / p.tauDeact;
     const double c1 = 1.0 / p.tauAct - c2;
     return -(c1 * u + c2);
@@ -122,6 +159,22 @@ double tendonStrain(const HillParameters& p, double mtLength, double fiberLength
 double fiberVelocity(const HillParameters& p, double tendonForce, double activation,
                      double fiberLength) {
     return fiberVelocityT<double>(p, tendonForce, activation, fiberLength);
+}
+
+double fiberForce(const HillParameters& p, double fiberVelocity, double activation,
+                  double fiberLength) {
+    return fiberForceT<double>(p, fiberVelocity, activation, fiberLength);
+}
+
+FiberForcePartials fiberForcePartials(const HillParameters& p, double fiberVelocity, double activation,
+                                      double fiberLength) {
+    const Dual byVelocity = fiberForceT<Dual>(p, Dual(fiberVelocity, 1.0), activation, Dual(fiberLength, 0.0));
+    const Dual byLength = fiberForceT<Dual>(p, Dual(fiberVelocity, 0.0), activation, Dual(fiberLength, 1.0));
+    FiberForcePartials out;
+    out.force = byVelocity.v;
+    out.dVelocity = byVelocity.d;
+    out.dFiberLength = byLength.d;
+    return out;
 }
 
 FiberVelocityPartials fiberVelocityPartials(const HillParameters& p, double tendonForce,
@@ -215,6 +268,76 @@ IsometricSolution isometricFiberLength(const HillParameters& p, double mtLength,
     root = std::min(std::max(root, left), right);
     out.fiberLength = root;
     out.found = true;
+    return out;
+}
+
+namespace {
+// Newton on F_SE(L_MT - L) - a Fo F_iso(L) from `guess`; NaN unless it
+// converges to a stable root (residual decreasing) within the bracket of
+// isometricFiberLength.
+double isometricRootNear(const HillParameters& p, double mtLength, double activation, double guess) {
+    if (!std::isfinite(guess) || !std::isfinite(mtLength)) return kNaN;
+    const double a = std::max(activation, p.activationMin);
+    const double Fo = p.maxIsometricForce, Lo = p.optimalFiberLength;
+    const double hi = mtLength - p.tendonSlackLength;
+    const double lo = hi - std::sqrt(a * Fo / p.tendonStiffness);
+    double L = guess;
+    for (int it = 0; it < 8; ++it) {
+        if (!(L > lo - 1e-9 * Lo && L < hi)) return kNaN;
+        const double R = tendonForce(p, mtLength, L) - a * Fo * forceLength(p, L / Lo);
+        const double dR = tendonForceFiberSlope(p, mtLength, L) - a * Fo * forceLengthSlope(p, L / Lo) / Lo;
+        if (!(dR < 0)) return kNaN;
+        const double step = R / dR;
+        L -= step;
+        if (std::fabs(step) < 1e-13 * Lo) return L > 0 && L < hi ? L : kNaN;
+    }
+    return kNaN;
+}
+
+IsometricFiberMotion isometricMotionAt(const HillParameters& p, double mtLength, double mtVelocity,
+                                       double activation, double activationRate) {
+    IsometricFiberMotion out;
+    out.fiberLength = out.fiberVelocity = out.force = kNaN;
+    const double shortEnd = mtLength - p.tendonSlackLength -
+                            std::sqrt(std::max(activation, p.activationMin) * p.maxIsometricForce / p.tendonStiffness);
+    double L = isometricRootNear(p, mtLength, activation, shortEnd);
+    if (!std::isfinite(L)) {
+        const IsometricSolution root = isometricFiberLength(p, mtLength, activation);
+        if (!root.found) return out;
+        // Polished by Newton to machine precision, so that the root does not
+        // depend on the path that found it (the forces must be smooth in the state).
+        const double polished = isometricRootNear(p, mtLength, activation, root.fiberLength);
+        L = std::isfinite(polished) ? polished : root.fiberLength;
+    }
+    const double Lo = p.optimalFiberLength, Fo = p.maxIsometricForce;
+    const bool floored = activation <= p.activationMin;
+    const double a = std::max(activation, p.activationMin);
+    const double kT = -tendonForceFiberSlope(p, mtLength, L);
+    const double Fiso = forceLength(p, L / Lo);
+    const double dFisoDL = forceLengthSlope(p, L / Lo) / Lo;
+    const double den = kT + a * Fo * dFisoDL;  // > 0 at the stable root
+    const double adot = floored ? 0.0 : activationRate;
+    out.found = true;
+    out.fiberLength = L;
+    out.force = tendonForce(p, mtLength, L);
+    out.fiberVelocity = (kT * mtVelocity - Fo * Fiso * adot) / den;
+    out.dForceDmtLength = kT * a * Fo * dFisoDL / den;
+    out.dForceDactivation = floored ? 0.0 : kT * Fo * Fiso / den;
+    out.dVelocityDmtVelocity = kT / den;
+    return out;
+}
+}  // namespace
+
+IsometricFiberMotion isometricFiberMotion(const HillParameters& p, double mtLength, double mtVelocity,
+                                          double activation, double activationRate) {
+    IsometricFiberMotion out = isometricMotionAt(p, mtLength, mtVelocity, activation, activationRate);
+    if (!out.found) return out;
+    const double h = 1e-6 * p.optimalFiberLength;
+    const IsometricFiberMotion up =
+        isometricMotionAt(p, mtLength + h, mtVelocity, activation, activationRate);
+    const IsometricFiberMotion down =
+        isometricMotionAt(p, mtLength - h, mtVelocity, activation, activationRate);
+    out.dVelocityDmtLength = (up.found && down.found) ? (up.fiberVelocity - down.fiberVelocity) / (2 * h) : 0.0;
     return out;
 }
 

@@ -55,15 +55,23 @@ struct HillParameters {
     double fastTwitchFraction = 0;  // FT in [0, 1]
     double mass = 0;                // muscle mass [kg] (energetics)
     EnergeticsParameters energetics;
+    // Removal-study switches (study 2; model file keys force_velocity,
+    // activation_dynamics, force_length, elastic_sec). All true: the full model.
+    bool forceVelocity = true;       // false: F_CE = a Fo F_iso at any CC velocity
+    bool activationDynamics = true;  // false: a = u (activationRate is 0, the state unused)
+    bool forceLength = true;         // false: F_iso = 1 at any length
+    bool elasticTendon = true;       // false: rigid SEC, L_SE = Ls, L_CE = L_MT - Ls
 };
 
-// Force-length F_iso(lce) = max(eps, 1 - ((lce - 1)/W)^2), lce = L_CE/Lo.
+// Force-length F_iso(lce) = max(eps, 1 - ((lce - 1)/W)^2), lce = L_CE/Lo
+// (1 when p.forceLength is false).
 double forceLength(const HillParameters& p, double lce);
 // dF_iso/dlce (0 on the floor).
 double forceLengthSlope(const HillParameters& p, double lce);
 
 // He et al. (1991): da/dt = (u - a)(c1 u + c2), c2 = 1/tau_deact,
-// c1 = 1/tau_act - c2. No clamping: callers keep u in [0, 1].
+// c1 = 1/tau_act - c2. No clamping: callers keep u in [0, 1]. 0 when
+// p.activationDynamics is false (a = u; the muscle ignores its state).
 double activationRate(const HillParameters& p, double u, double a);
 // d(da/dt)/da = -(c1 u + c2) [1/s]: the 1x1 Jacobian of the activation ODE.
 double activationRateSlope(const HillParameters& p, double u);
@@ -83,6 +91,21 @@ double tendonStrain(const HillParameters& p, double mtLength, double fiberLength
 // finite input with F_SE >= 0.
 double fiberVelocity(const HillParameters& p, double tendonForce, double activation,
                      double fiberLength);
+
+// The inverse of fiberVelocity: the CC force F_CE [N] at CC velocity v
+// (+ lengthening), activation a and length L_CE, floored at 0 (shortening
+// faster than the unloaded CC). Used by the rigid-SEC model, where v is the
+// path's velocity. With p.forceVelocity false: a Fo F_iso for every v.
+double fiberForce(const HillParameters& p, double fiberVelocity, double activation,
+                  double fiberLength);
+struct FiberForcePartials {
+    double force = 0;         // F_CE [N]
+    double dVelocity = 0;     // dF/dv at fixed L_CE and a [N s/m]
+    double dFiberLength = 0;  // dF/dL_CE at fixed v and a [N/m]
+};
+// Exact (forward-mode automatic differentiation of fiberForce).
+FiberForcePartials fiberForcePartials(const HillParameters& p, double fiberVelocity, double activation,
+                                      double fiberLength);
 
 // Partial derivatives of fiberVelocity, exact (forward-mode automatic
 // differentiation of the same code path, so they cannot drift from it).
@@ -115,6 +138,27 @@ struct IsometricSolution {
 // (almost) zero length cannot tension the SEC enough.
 IsometricSolution isometricFiberLength(const HillParameters& p, double mtLength,
                                        double activation);
+
+// The CC without force-velocity and with an elastic SEC: its length is the
+// isometric root of F_SE(L_MT - L_CE) = a Fo F_iso(L_CE) at every instant, and
+// its velocity the root's rate, from the implicit function theorem:
+// v = (k_T dL_MT/dt - Fo F_iso da/dt) / (k_T + a Fo dF_iso/dL_CE), k_T the
+// SEC stiffness dF_SE/dL_SE (series springs). `activation` is floored at a_min
+// as everywhere (da/dt counts only above the floor).
+struct IsometricFiberMotion {
+    bool found = false;
+    double fiberLength = 0, fiberVelocity = 0, force = 0;  // NaN when !found
+    double dForceDmtLength = 0;      // dF/dL_MT [N/m]
+    double dForceDactivation = 0;    // dF/da [N]
+    double dVelocityDmtLength = 0;   // dv/dL_MT [1/s] (central difference of the root)
+    double dVelocityDmtVelocity = 0; // dv/d(dL_MT/dt) [-]
+};
+// The root: Newton's method from the short end of isometricFiberLength's
+// bracket (the root itself when F_iso = 1 there), the bracketing solver when
+// Newton does not converge to a stable root inside the bracket. The start
+// depends on L_MT and a only, so the force is a smooth function of the state.
+IsometricFiberMotion isometricFiberMotion(const HillParameters& p, double mtLength, double mtVelocity,
+                                          double activation, double activationRate);
 
 // Umberger et al. (2003) energetics with the 2010 changes, per model.md 6.6.
 struct MetabolicRates {

@@ -23,6 +23,7 @@
 #include "simulate/ros2_integrator.h"
 #include "simulate/run.h"
 #include "simulate/step.h"
+#include "model_fixture.h"
 #include "synthetic_step.h"
 #include "test_muscle_support.h"
 
@@ -132,10 +133,11 @@ TEST(MuscleJacobians, ActivationSlopeAndPathCurvatureEqualFiniteDifferences) {
     }
 }
 
-// The integrator's J against the finite-difference Jacobian of the whole
-// runner in stance (right foot loaded), block by block.
-TEST(Ros2Jacobian, BlocksEqualTheFiniteDifferenceJacobianOfTheRunner) {
-    const RunnerModel& m = sharedModel();
+namespace {
+
+// The integrator's J of model `m` against the finite-difference Jacobian of
+// the whole runner in stance (right foot loaded), block by block.
+void expectJacobianBlocksEqualFiniteDifferences(const RunnerModel& m) {
     const SimTK::State s = stateAt(m, 0.05);
     ASSERT_GT(m.foot("r")->force(s)[1], 0.5 * m.bodyWeight());
     const int nq = s.getNQ(), nu = s.getNU(), nz = s.getNZ();
@@ -158,7 +160,8 @@ TEST(Ros2Jacobian, BlocksEqualTheFiniteDifferenceJacobianOfTheRunner) {
             for (int l = 0; l < nu; ++l) v += Minv(i, l) * j.dQdu(l, k);
             EXPECT_NEAR(v, fd[nq + i][nq + k], 0.01 * maxUU) << "J_uu(" << i << "," << k << ")";
         }
-    // J_uz = M^-1 dQ/dz: the tendon forces' dependence on L_CE (exact).
+    // J_uz = M^-1 dQ/dz: the tendon forces' dependence on L_CE (exact), or on
+    // the activation where the CC length is algebraic.
     for (int i = 0; i < nu; ++i)
         for (int z = 0; z < nz; ++z) {
             double v = 0;
@@ -174,6 +177,25 @@ TEST(Ros2Jacobian, BlocksEqualTheFiniteDifferenceJacobianOfTheRunner) {
         }
         const double ref = fd[nq + nu + z][nq + nu + z];
         EXPECT_NEAR(j.dzdotDz[z], ref, 1e-4 * std::max(1.0, std::fabs(ref))) << "J_zz(" << z << ")";
+    }
+}
+
+}  // namespace
+
+TEST(Ros2Jacobian, BlocksEqualTheFiniteDifferenceJacobianOfTheRunner) {
+    expectJacobianBlocksEqualFiniteDifferences(sharedModel());
+}
+
+// The same for each removal-study option of the muscles (study 2): the CC
+// without force-velocity, a = u, no force-length, a rigid SEC.
+TEST(Ros2Jacobian, BlocksStayExactForEachMuscleRemovalOption) {
+    for (const char* option : {"force_velocity", "activation_dynamics", "force_length", "elastic_sec"}) {
+        SCOPED_TRACE(option);
+        const std::string key = std::string(option) + ":";
+        const Config file = Config::loadString(
+            modelTextWith(key + " true", key + " false"), defaultModelPath());
+        const auto m = RunnerModel::build(file);
+        expectJacobianBlocksEqualFiniteDifferences(*m);
     }
 }
 
