@@ -120,6 +120,17 @@ DesignVariables DesignVariables::parse(const Config& b, const Solution& start,
     return dv;
 }
 
+long DesignVariables::indexOf(const std::string& name) const {
+    for (std::size_t i = 0; i < vars_.size(); ++i)
+        if (vars_[i].name == name) return static_cast<long>(i);
+    return -1;
+}
+
+void DesignVariables::setBounds(std::size_t i, double lower, double upper) {
+    vars_.at(i).lower = lower;
+    vars_.at(i).upper = upper;
+}
+
 Solution DesignVariables::decode(const std::vector<double>& x, const Solution& base) const {
     Solution s = base;
     for (std::size_t i = 0; i < vars_.size(); ++i) {

@@ -25,6 +25,10 @@ public:
                                  const std::vector<std::string>& muscleGroups);
 
     std::size_t size() const { return vars_.size(); }
+    // Index of the variable called `name`, or -1.
+    long indexOf(const std::string& name) const;
+    // New bounds for variable i (the bound rule of optimize_job.h widens one).
+    void setBounds(std::size_t i, double lower, double upper);
     const std::vector<DesignVariable>& variables() const { return vars_; }
 
     // x in [0,1]^n -> a copy of `base` with every variable set.

@@ -37,6 +37,37 @@ std::vector<std::string> muscleNames(const YAML::Node& root) {
         if (!nameOf(m).empty()) out.push_back(nameOf(m));
     return out;
 }
+
+// true or false (not a number): a switch such as force_velocity.
+bool isBoolean(const YAML::Node& n) {
+    bool b;
+    double d;
+    return n.IsScalar() && YAML::convert<bool>::decode(n, b) && !YAML::convert<double>::decode(n, d);
+}
+
+// `{path: P, value: V}` on the node at P: a number or a switch replaces a
+// single value of its kind; a list or map replaces a list or map (e.g.
+// `{path: muscles, value: []}` removes the muscles). `{path: P, append: V}`
+// adds V to the list at P (e.g. a force element to `forces`).
+void changeAtPath(YAML::Node node, const Config& ch, const std::string& path) {
+    if (ch.has("append")) {
+        if (!node.IsSequence()) ch["path"].fail("'" + path + "' is not a list to append to");
+        node.push_back(YAML::Clone(ch["append"].node()));
+        return;
+    }
+    const Config value = ch["value"];
+    if (node.IsScalar() != value.isScalar())
+        ch["value"].fail(node.IsScalar() ? "'" + path + "' is a single value; give one"
+                                         : "'" + path + "' is a list or map; give one to replace it");
+    if (!value.isScalar()) {
+        node = YAML::Clone(value.node());
+    } else if (isBoolean(node)) {
+        if (!isBoolean(value.node())) ch["value"].fail("'" + path + "' is a switch: give true or false");
+        node = value.asBool();
+    } else {
+        node = value.asNumber();
+    }
+}
 }  // namespace
 
 YAML::Node applyModelChanges(const Config& modelFile, const Config& changes) {
@@ -50,7 +81,7 @@ YAML::Node applyModelChanges(const Config& modelFile, const Config& changes) {
     const auto names = muscleNames(root);
     for (std::size_t i = 0; i < changes.size(); ++i) {
         const Config ch = changes.at(i);
-        ch.allowOnly({"muscles", "set", "scale", "path", "value"});
+        ch.allowOnly({"muscles", "set", "scale", "path", "value", "append"});
         if (ch.has("path")) {
             // A single value anywhere in the tree: "segments.trunk.mass".
             const std::string path = ch.string("path");
@@ -65,8 +96,7 @@ YAML::Node applyModelChanges(const Config& modelFile, const Config& changes) {
                 if (dot == std::string::npos) break;
                 rest = rest.substr(dot + 1);
             }
-            if (!node.IsScalar()) ch["path"].fail("'" + path + "' is not a single value");
-            node = ch.number("value");
+            changeAtPath(node, ch, path);
             continue;
         }
         std::vector<std::string> which;
@@ -86,7 +116,9 @@ YAML::Node applyModelChanges(const Config& modelFile, const Config& changes) {
             if (!ch.has(op)) continue;
             const Config ops = ch[op];
             for (const auto& key : ops.keys()) {
-                const double v = ops.number(key);
+                // A switch (true/false) is set like a number (model.md removal options).
+                const bool toggle = std::string(op) == "set" && isBoolean(ops[key].node());
+                const double v = toggle ? 0.0 : ops.number(key);
                 for (auto m : muscleEntries(root)) {
                     const std::string name = nameOf(m);
                     if (name.empty() || std::find(which.begin(), which.end(), name) == which.end()) continue;
@@ -95,6 +127,12 @@ YAML::Node applyModelChanges(const Config& modelFile, const Config& changes) {
                         own ? own : (defaults && defaults.IsMap() ? defaults[key] : YAML::Node());
                     if (!current || !current.IsScalar())
                         ops.failAt(key, "muscles have no numeric parameter '" + key + "'");
+                    if (toggle || isBoolean(current)) {
+                        if (!toggle || !isBoolean(current))
+                            ops.failAt(key, "'" + key + "' is " + (toggle ? "not a switch" : "a switch: set it to true or false"));
+                        m[key] = ops[key].asBool();
+                        continue;
+                    }
                     double old = 0;
                     if (!YAML::convert<double>::decode(current, old))
                         ops.failAt(key, "muscle '" + name + "' has no numeric '" + key + "' to change (found '" +
@@ -111,7 +149,7 @@ Experiment Experiment::loadFile(const std::string& path, const SweepVariant* var
     const Config c = Config::loadFile(path);
     c.allowOnly({"name", "description", "plugins", "model", "model_changes", "start",
                  "start_excitations", "reference", "variables", "cost", "failure", "simulation",
-                 "optimizer", "budget", "seed", "checkpoint", "sweep"});
+                 "optimizer", "budget", "seed", "checkpoint", "sweep", "bound_rule"});
     // Built-in types first, so that a plugin's type of the same name replaces
     // the built-in one; then the plugins, before any model or term is made.
     registerBuiltinElements();
@@ -132,7 +170,13 @@ Experiment Experiment::loadFile(const std::string& path, const SweepVariant* var
         if (!std::ifstream(p)) c[key].fail("cannot open the file '" + p + "'");
         return p;
     };
-    e.start = Solution::loadFile(readable("start"));
+    if (variant && variant->hasStart) {
+        const std::string p = resolvePath(variant->start.asString(), path);
+        if (!std::ifstream(p)) variant->start.fail("cannot open the file '" + p + "'");
+        e.start = Solution::loadFile(p);
+    } else {
+        e.start = Solution::loadFile(readable("start"));
+    }
     e.modelPath = c.has("model") ? readable("model") : e.start.modelPath;
     const Config modelFile = Config::loadFile(e.modelPath);
     if (c.has("model_changes")) {
@@ -153,6 +197,27 @@ Experiment Experiment::loadFile(const std::string& path, const SweepVariant* var
     e.start.modelPath = e.modelPath;
     e.start.controlsFor(*model);  // excitations match the model's muscles
     e.variables = DesignVariables::parse(c["variables"], e.start, model->channelNames());
+    if (c.has("bound_rule")) {
+        const Config r = c["bound_rule"];
+        r.allowOnly({"variable", "threshold", "sd", "widen_sd", "max_repeats"});
+        BoundRule& rule = e.boundRule;
+        rule.enabled = true;
+        rule.variable = r.string("variable");
+        const long index = e.variables.indexOf(rule.variable);
+        if (index < 0)
+            r["variable"].fail("'" + rule.variable + "' is not a decision variable of this experiment "
+                               "(e.g. trunk_velocity.x, stride_duration, initial_angle.trunk)");
+        rule.index = static_cast<std::size_t>(index);
+        if (!(e.variables.variables()[rule.index].upper > 0))
+            r["variable"].fail("the rule compares the optimum with a fraction of the upper bound, "
+                               "which must be positive");
+        rule.threshold = r.has("threshold") ? r.inRange("threshold", 0.0, 1.0) : rule.threshold;
+        if (!(rule.threshold > 0)) r["threshold"].fail("must be positive");
+        rule.sd = r.positive("sd");
+        if (r.has("widen_sd")) rule.widenSd = r.positive("widen_sd");
+        rule.maxRepeats = static_cast<int>(r.integer("max_repeats", rule.maxRepeats));
+        if (rule.maxRepeats < 1 || rule.maxRepeats > 20) r["max_repeats"].fail("must be 1 .. 20");
+    }
     const Config cost = c["cost"];
     if (!cost.isSequence() || cost.size() == 0) cost.fail("expected a list of objectives and penalties");
     for (std::size_t i = 0; i < cost.size(); ++i) e.costTerms.push_back(cost.at(i));

@@ -18,6 +18,22 @@ struct FailureCost {
     double perMissingFraction = 100.0;  // plus this times the fraction of the step not reached
 };
 
+// The bound rule (optimization.md 1): when the optimum of a variable that
+// stands for a physical choice sits above `threshold` times its upper bound,
+// widen its bounds and optimize again from that optimum, at most `maxRepeats`
+// times. Repeat k bounds the variable to centre +- (half + k widenSd sd),
+// centre and half the midpoint and half-width of the experiment's bounds
+// (Miller: the initial forward speed of a sprint, +-1 SD, then +-2 SD).
+struct BoundRule {
+    bool enabled = false;
+    std::string variable;    // a decision variable's name, e.g. "trunk_velocity.x"
+    std::size_t index = 0;   // its index in the decision vector
+    double threshold = 0.98;
+    double sd = 0;           // the variable's SD (same units)
+    double widenSd = 1;      // each repeat widens each side by this many SD
+    int maxRepeats = 3;
+};
+
 struct Experiment {
     std::string file;
     std::string name;             // with "/<variant>" for a variant of a sweep
@@ -37,6 +53,7 @@ struct Experiment {
     std::uint64_t seed = 1;
     std::int64_t checkpointEveryEvaluations = 0;
     double checkpointEverySeconds = 60;
+    BoundRule boundRule;
 
     // The experiment of a file; with `variant`, that variant of its sweep
     // (its model changes follow the experiment's own).
@@ -46,7 +63,11 @@ struct Experiment {
     std::string modelYaml() const;
 };
 
-// Apply a `model_changes:` list to a model tree (a deep copy is changed).
+// Apply a `model_changes:` list to a model tree (a deep copy is changed):
+// `{muscles: all | [names], set|scale: {key: value}}` (a switch such as
+// force_velocity is set with true/false), `{path: a.b.c, value: V}` (a number
+// or switch for a single value, a list or map for a list or map) and
+// `{path: a.b, append: V}` (V added to the list at the path).
 YAML::Node applyModelChanges(const Config& modelFile, const Config& changes);
 
 }  // namespace stride

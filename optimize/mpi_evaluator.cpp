@@ -329,6 +329,14 @@ MpiBatchEvaluator::MpiBatchEvaluator(MPI_Comm comm, std::size_t part, const Expe
     job.put<std::uint64_t>(e.dimension());
     job.put<std::uint64_t>(partNames_.size());
     job.putDoubles(e.costScales);
+    // The bounds too: the bound rule (optimize_job.h) widens them between runs of a part.
+    std::vector<double> lower, upper;
+    for (const auto& v : e.variables.variables()) {
+        lower.push_back(v.lower);
+        upper.push_back(v.upper);
+    }
+    job.putDoubles(lower);
+    job.putDoubles(upper);
     for (int r = 1; r < size_; ++r) outbox_->post(r, kJob, job.bytes());
     // Every worker answers, ready or not; the first error is reported.
     std::string error;
@@ -605,6 +613,11 @@ void serveMpiLeader(MPI_Comm comm, std::vector<JobPart>& parts, int threads) {
                                                      std::to_string(parts.size()));
                         Experiment& e = parts[part].experiment;
                         e.costScales = u.getDoubles();
+                        const std::vector<double> lower = u.getDoubles(), upper = u.getDoubles();
+                        if (lower.size() != e.dimension() || upper.size() != e.dimension())
+                            throw std::runtime_error("this rank read another problem from " + e.file +
+                                                     " (are all ranks given the same files?)");
+                        for (std::size_t i = 0; i < lower.size(); ++i) e.variables.setBounds(i, lower[i], upper[i]);
                         local = std::make_unique<LocalEvaluators>(e, threads);
                         if (dimension != e.dimension() || partNames != local->partNames().size())
                             throw std::runtime_error("this rank read another problem from " + e.file +

@@ -116,16 +116,53 @@ std::vector<JobPart> loadJobParts(const OptimizeJobOptions& o) {
     return parts;
 }
 
-int runJobPart(JobPart& part, const OptimizeJobOptions& o, const BatchEvaluatorMaker& makeEvaluator,
-               int threads, int ranks) {
+namespace {
+
+// What one optimization left: its best solution (model path of the
+// experiment) and the `optimization:` block of its summary.yaml.
+struct OptimizationOutcome {
+    int status = 0;
+    Solution best;
+    std::string optimizationBlock;
+};
+
+// best.yaml (referring to its model relative to DIR), the simulation files of
+// the best and the measures' part of summary.yaml.
+std::string writeBest(const std::string& outDir, const Experiment& e, Solution best,
+                      const std::string& experimentFile, double* speed, std::string* status) {
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::absolute(outDir);
+    if (e.modelChanged) {
+        writeFileAtomically(outDir + "/model.yaml", e.modelYaml());
+        best.modelFile = "model.yaml";
+        best.modelPath = outDir + "/model.yaml";
+    } else {
+        best.modelFile = fs::relative(fs::absolute(e.modelPath), dir).string();
+        best.modelPath = e.modelPath;
+    }
+    best.save(outDir + "/best.yaml");
+
+    SimulateOptions so = e.simulation;
+    so.referenceFile = e.referencePath;
+    SimulationRun run = simulateSolution(best, so, Detail::Full);
+    writeSimulationFiles(outDir, *run.model, *run.simulator, run.step, run.stride, run.measures,
+                         "solution: best.yaml of experiment " + experimentFile +
+                             (e.variant.empty() ? "" : ", sweep variant " + e.variant));
+    if (speed) *speed = run.measures.speed;
+    if (status) *status = run.measures.status;
+    return summaryYaml(run.measures);
+}
+
+OptimizationOutcome runOptimization(JobPart& part, const OptimizeJobOptions& o,
+                                    const BatchEvaluatorMaker& makeEvaluator, int threads, int ranks) {
     namespace fs = std::filesystem;
     Experiment& e = part.experiment;
     const std::string& outDir = part.outDir;
     prepareOutputDirectory(outDir);
     auto optimizer = makeOptimizer(e.optimizer);
-
-    // Scales "initial": the term's magnitude at the start point (same on resume).
-    setInitialScales(e);
+    if (!o.quiet)
+        std::fprintf(stderr, "[optimize %s] %zu decision variables, %s, %zu candidates per batch\n", e.name.c_str(),
+                     e.dimension(), optimizer->name().c_str(), optimizer->candidatesPerBatch(e.dimension()));
     gInterrupt = false;
     std::unique_ptr<BatchEvaluator> evaluator = makeEvaluator(e, gInterrupt);
     HistoryEvaluator history(*evaluator, evaluator->partNames());
@@ -191,30 +228,18 @@ int runJobPart(JobPart& part, const OptimizeJobOptions& o, const BatchEvaluatorM
     std::signal(SIGTERM, SIG_DFL);
     writeCsv(history.table(), historyPath);
 
-    // best.yaml references the model it belongs to, relative to DIR.
-    Solution best = e.variables.decode(result.bestX, e.start);
-    const fs::path dir = fs::absolute(outDir);
-    if (e.modelChanged) {
-        writeFileAtomically(outDir + "/model.yaml", e.modelYaml());
-        best.modelFile = "model.yaml";
-        best.modelPath = outDir + "/model.yaml";
-    } else {
-        best.modelFile = fs::relative(fs::absolute(e.modelPath), dir).string();
-        best.modelPath = e.modelPath;
-    }
-    best.save(outDir + "/best.yaml");
-
-    SimulateOptions so = e.simulation;
-    so.referenceFile = e.referencePath;
-    SimulationRun run = simulateSolution(best, so, Detail::Full);
-    writeSimulationFiles(outDir, *run.model, *run.simulator, run.step, run.stride, run.measures,
-                         "solution: best.yaml of experiment " + o.experimentFile +
-                             (e.variant.empty() ? "" : ", sweep variant " + e.variant));
+    OptimizationOutcome outcome;
+    outcome.best = e.variables.decode(result.bestX, e.start);
+    outcome.best.modelPath = e.modelPath;
+    double speed = 0;
+    std::string simStatus;
+    const std::string measures = writeBest(outDir, e, outcome.best, o.experimentFile, &speed, &simStatus);
     std::ostringstream opt;
     opt << "optimization:\n"
         << "  experiment: \"" << o.experimentFile << "\"\n";
     if (!e.variant.empty()) opt << "  variant: \"" << e.variant << "\"\n";
     opt << "  optimizer: " << optimizer->name() << "\n"
+        << "  decision_variables: " << e.dimension() << "\n"
         << "  evaluations: " << result.evaluations << "\n"
         << "  wall_time_s: " << history.wallSeconds() << "\n"
         << "  threads: " << threads << "\n"
@@ -227,13 +252,77 @@ int runJobPart(JobPart& part, const OptimizeJobOptions& o, const BatchEvaluatorM
     const auto names = evaluator->partNames();
     for (std::size_t i = 0; i < names.size() && i < result.bestEvaluation.parts.size(); ++i)
         opt << "    " << names[i] << ": " << formatDouble(result.bestEvaluation.parts[i]) << "\n";
-    writeFileAtomically(outDir + "/summary.yaml", summaryYaml(run.measures) + opt.str());
+    outcome.optimizationBlock = opt.str();
+    writeFileAtomically(outDir + "/summary.yaml", measures + outcome.optimizationBlock);
     if (!o.quiet)
         std::fprintf(stderr, "done%s%s: %lld evaluations, best cost %.6g (%s); status %s, speed %.3f m/s; wrote %s\n",
                      e.variant.empty() ? "" : " ", e.variant.c_str(),
                      static_cast<long long>(result.evaluations), result.bestCost, toString(result.reason),
-                     run.measures.status.c_str(), run.measures.speed, outDir.c_str());
-    return result.reason == StopReason::Interrupted ? 1 : 0;
+                     simStatus.c_str(), speed, outDir.c_str());
+    outcome.status = result.reason == StopReason::Interrupted ? 1 : 0;
+    return outcome;
+}
+
+}  // namespace
+
+int runJobPart(JobPart& part, const OptimizeJobOptions& o, const BatchEvaluatorMaker& makeEvaluator,
+               int threads, int ranks) {
+    Experiment& e = part.experiment;
+    // Scales "initial": the term's magnitude at the start point (same on
+    // resume, and kept by the bound rule's repeats: one problem, wider bounds).
+    setInitialScales(e);
+    if (!e.boundRule.enabled) return runOptimization(part, o, makeEvaluator, threads, ranks).status;
+
+    // The bound rule: attempt k in DIR/attempt_k, each from the optimum of
+    // the one before; DIR gets the last attempt's best and a summary of all.
+    const BoundRule& rule = e.boundRule;
+    const DesignVariable& v = e.variables.variables()[rule.index];
+    const double centre = 0.5 * (v.lower + v.upper), half = 0.5 * (v.upper - v.lower);
+    std::ostringstream record;
+    record << "bound_rule:\n"
+           << "  variable: " << rule.variable << "\n"
+           << "  threshold: " << formatDouble(rule.threshold) << "\n"
+           << "  sd: " << formatDouble(rule.sd) << "\n"
+           << "  widen_sd: " << formatDouble(rule.widenSd) << "\n"
+           << "  max_repeats: " << rule.maxRepeats << "\n"
+           << "  attempts:\n";
+    JobPart attempt = part;
+    OptimizationOutcome last;
+    int repeats = 0;
+    for (int k = 0; k <= rule.maxRepeats; ++k) {
+        const double lower = centre - (half + k * rule.widenSd * rule.sd);
+        const double upper = centre + (half + k * rule.widenSd * rule.sd);
+        attempt.experiment.variables.setBounds(rule.index, lower, upper);
+        attempt.outDir = part.outDir + "/attempt_" + std::to_string(k);
+        if (k > 0) attempt.experiment.start = last.best;
+        if (!o.quiet)
+            std::fprintf(stderr, "[bound rule %s] attempt %d: %s in [%.6g, %.6g]%s\n", e.name.c_str(), k,
+                         rule.variable.c_str(), lower, upper, k > 0 ? ", from the optimum of the last attempt" : "");
+        last = runOptimization(attempt, o, makeEvaluator, threads, ranks);
+        if (last.status != 0) return last.status;  // interrupted: --resume continues this attempt
+        Solution probe = last.best;
+        const double value = attempt.experiment.variables.variables()[rule.index].ref(probe);
+        const bool fires = value > rule.threshold * upper;
+        record << "    - {folder: attempt_" << k << ", lower: " << formatDouble(lower)
+               << ", upper: " << formatDouble(upper) << ", optimum: " << formatDouble(value)
+               << ", of_upper: " << formatDouble(value / upper) << ", fired: " << (fires ? "true" : "false")
+               << "}\n";
+        if (!fires) break;
+        if (k == rule.maxRepeats) {
+            record << "  note: \"the optimum is still above the threshold after max_repeats repeats\"\n";
+            break;
+        }
+        ++repeats;
+        if (!o.quiet)
+            std::fprintf(stderr, "[bound rule %s] %s = %.6g is above %.3g of its upper bound %.6g: widening\n",
+                         e.name.c_str(), rule.variable.c_str(), value, rule.threshold, upper);
+    }
+    record << "  repeats: " << repeats << "\n"
+           << "  final: attempt_" << repeats << "\n";
+    prepareOutputDirectory(part.outDir);
+    const std::string measures = writeBest(part.outDir, attempt.experiment, last.best, o.experimentFile, nullptr, nullptr);
+    writeFileAtomically(part.outDir + "/summary.yaml", measures + last.optimizationBlock + record.str());
+    return 0;
 }
 
 int runOptimizeJob(const OptimizeJobOptions& o) {

@@ -56,7 +56,14 @@ using BatchEvaluatorMaker =
 void setInitialScales(Experiment& e);
 
 // Runs one part: scales, optimizer, checkpoints, history, best.yaml and the
-// simulation of the best. `ranks` is only reported (summary.yaml). Exit
+// simulation of the best. With a `bound_rule:` (experiment.h BoundRule) the
+// part is a series of attempts, DIR/attempt_0, attempt_1, ...: each next one
+// widens the variable's bounds and starts from the last optimum, while that
+// optimum sits above threshold x its upper bound (at most max_repeats);
+// DIR gets the last attempt's best.yaml, its simulation files and a
+// summary.yaml whose `bound_rule:` block records every attempt. The cost
+// scales ("initial") stay those of the first attempt. --resume resumes the
+// attempt that was running (finished ones only re-write their files). `ranks` is only reported (summary.yaml). Exit
 // status as runOptimizeJob; an error of the evaluator propagates with the
 // state of the last checkpoint in its message.
 int runJobPart(JobPart& part, const OptimizeJobOptions& o, const BatchEvaluatorMaker& makeEvaluator,

@@ -68,9 +68,13 @@ std::vector<SweepVariant> readSweep(const Config& experiment) {
         if (item.has("parameter")) {
             expandParameter(item, out);
         } else {
-            item.allowOnly({"name", "model_changes"});
+            item.allowOnly({"name", "model_changes", "start"});
             SweepVariant variant;
             variant.name = item.string("name");
+            if (item.has("start")) {
+                variant.hasStart = true;
+                variant.start = item["start"];
+            }
             variant.modelChanges = item["model_changes"];
             if (!variant.modelChanges.isSequence()) variant.modelChanges.fail("expected a list of changes");
             out.push_back(std::move(variant));

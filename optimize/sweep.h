@@ -10,6 +10,9 @@
 //     - name: aR_0.3                                         # any changes, by name
 //       model_changes:
 //         - {muscles: all, set: {a_rel_base: 0.3, a_rel_ft: 0}}
+//     - name: torque_driven                                  # its own start solution
+//       start: torque_start.yaml
+//       model_changes: [...]
 //
 // A `parameter` entry takes `muscles:` (a list of names, default all) and
 // `name:` (the prefix of its variants' names, default the parameter).
@@ -25,6 +28,10 @@ namespace stride {
 struct SweepVariant {
     std::string name;     // its directory under DIR: letters, digits, '.', '_', '-', '+'
     Config modelChanges;  // a list in the format of `model_changes:`
+    // A named variant's own `start:` (a solution file, relative to the
+    // experiment file), e.g. for a model with other excitation channels.
+    bool hasStart = false;
+    Config start;
 };
 
 // The variants of an experiment's `sweep:` block, in file order; empty when

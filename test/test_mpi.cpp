@@ -173,3 +173,16 @@ TEST_F(Mpi, SweepRunsItsVariantsOnGroupsOfRanksWithTheOneMachineResults) {
         EXPECT_NE(readText(out("sweep_mpi/" + v + "/summary.yaml")).find("ranks: 2"), std::string::npos) << v;
     }
 }
+
+// The bound rule's repeat runs with widened bounds: the other ranks must
+// decode candidates with them too (they travel with the optimization), or the
+// best would differ from the threaded run's.
+TEST_F(Mpi, BoundRuleRepeatsGiveTheThreadedRunsBest) {
+    const std::string file = "test/data/bound_rule_experiment.yaml";
+    CommandResult r = stride("optimize " + file + " -o " + out("rule_threaded") + " --threads 2 --quiet");
+    ASSERT_EQ(r.status, 0) << r.err;
+    r = stride("optimize " + file + " -o " + out("rule_ranks") + " --quiet", 2);
+    ASSERT_EQ(r.status, 0) << r.err;
+    ASSERT_TRUE(fs::exists(out("rule_ranks/attempt_1/best.yaml")));  // the rule fired
+    EXPECT_EQ(readText(out("rule_ranks/best.yaml")), readText(out("rule_threaded/best.yaml")));
+}
