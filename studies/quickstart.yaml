@@ -1,10 +1,10 @@
 # The quickstart (the README's first command): a MinAct optimization of running
-# from the shipped tracking solution (models/runner2d_running.yaml), with the
+# from the shipped tracking solution (study1/results/tracking_stage3/best.yaml), with the
 # periodicity and passive-moment penalties and the stride duration free (191
 # decision variables, as Miller's performance-based runs). Budget: 8 minutes
 # of wall time on 2 cores (about 12,000 evaluations with the ros2 integrator).
 name: quickstart-minact
-start: ../models/runner2d_running.yaml
+start: study1/results/tracking_stage3/best.yaml
 reference: ../data/reference/running_3.5ms_4subjects_mean_sd.csv
 variables:
   excitations: true
