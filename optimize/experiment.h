@@ -7,6 +7,7 @@
 
 #include "common/config.h"
 #include "optimize/design_variables.h"
+#include "optimize/model_changes.h"  // applyModelChanges
 #include "optimize/optimizer.h"
 #include "optimize/sweep.h"
 #include "simulate/run.h"
@@ -45,8 +46,5 @@ struct Experiment {
     // YAML text of the changed model (for DIR/model.yaml).
     std::string modelYaml() const;
 };
-
-// Apply a `model_changes:` list to a model tree (a deep copy is changed).
-YAML::Node applyModelChanges(const Config& modelFile, const Config& changes);
 
 }  // namespace stride

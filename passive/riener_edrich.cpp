@@ -43,6 +43,14 @@ double ExponentialTerm::value(const RienerEdrichAngles& phi) const {
     return sign * std::exp(std::min(exponent, kMaxTermExponent));
 }
 
+RangeLimit rangeLimitOf(const ExponentialTerm& t, PassiveJoint j) {
+    const double c = t.coefficient[index(j)];
+    if (c == 0) return RangeLimit::None;
+    if (t.sign < 0 && c > 0) return RangeLimit::Positive;
+    if (t.sign > 0 && c < 0) return RangeLimit::Negative;
+    return RangeLimit::NotALimit;
+}
+
 double ExponentialMoment::value(const RienerEdrichAngles& phi) const {
     double m = constant;
     for (const ExponentialTerm& t : terms) m += t.value(phi);

@@ -13,7 +13,8 @@
 // reach at phi_j + s what it reached at phi_j before. The virtual-aging study
 // reduces the hip's passive range by 8 deg in flexion and 13 deg in extension:
 // the flexion-resisting hip term (the one growing with phi_H, c > 0) gets
-// `shift: {hip: -8}`, the extension-resisting one (c < 0) `shift: {hip: 13}`.
+// `shift: {hip: -8}`, the extension-resisting one (c < 0) `shift: {hip: 13}`
+// (the `passive_range` model change does this, finding the terms by rangeLimitOf).
 #pragma once
 #include <array>
 #include <string>
@@ -58,6 +59,14 @@ struct RienerEdrichParameters {
         return moment[static_cast<int>(j)].value(phi);
     }
 };
+
+// Which end of phi_j's range a term limits. It resists motion towards +phi_j
+// (hip or knee flexion, ankle plantarflexion) when its moment is negative
+// (sign -1) and grows with phi_j (c_j > 0), towards -phi_j when sign +1 and
+// c_j < 0. A term without phi_j limits neither; one whose moment grows in the
+// direction it pushes (sign * c_j > 0) is no range limit.
+enum class RangeLimit { None, Positive, Negative, NotALimit };
+RangeLimit rangeLimitOf(const ExponentialTerm& t, PassiveJoint j);
 
 // Reads a RienerEdrichPassive element's node: keys type, sides and any of hip,
 // knee, ankle, each {constant (default 0), terms: [{sign: 1 | -1, c0, hip,

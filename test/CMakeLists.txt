@@ -41,6 +41,7 @@ stride_test(test_optimizers SOURCES test_optimizers.cpp LIBS stride_optimizers)
 stride_test(test_objectives SOURCES test_objectives.cpp LIBS stride_optimize)
 stride_test(test_optimize_job SOURCES test_optimize_job.cpp LIBS stride_optimize)
 stride_test(test_sweep SOURCES test_sweep.cpp LIBS stride_optimize)
+stride_test(test_model_changes SOURCES test_model_changes.cpp LIBS stride_optimize)
 
 # --- stability ---
 stride_test(test_stability SOURCES test_stability.cpp LIBS stride_stability)

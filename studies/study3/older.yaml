@@ -1,0 +1,43 @@
+# Study 3 (virtual aging), older: the young problem (MinAct with the
+# periodicity and passive-moment penalties, stride duration free) from the
+# young solution, on the default model aged by the `aging` transform of
+# ../../models/transforms.yaml (every muscle: Fo -30 % by PCSA -20 % and
+# specific tension -12.5 %, FT x 0.7, vmax 12 -> 9.6 Lo/s, SEC strain at Fo and
+# force-length unchanged; hip passive range 8 deg less in flexion, 13 deg less
+# in extension), plus eps_speed holding the young speed.
+#
+# The young solution is study 1's MinAct result (the same problem as
+# young.yaml). `model:` names the default model explicitly: a result folder's
+# best.yaml may point at its own (changed) model.yaml, and the aging must be
+# applied to the young model once.
+name: older
+model: ../../models/runner2d.yaml
+model_changes:
+  - {transform: aging, file: ../../models/transforms.yaml}
+start: ../study1/results/minact/best.yaml
+reference: ../../data/reference/running_3.5ms_4subjects_mean_sd.csv   # for the report only
+variables:
+  excitations: true
+  initial_angles: {trunk: 5}
+  initial_speeds: {trunk: 60, hip_r: 60, knee_r: 150, ankle_r: 150, hip_l: 100, knee_l: 200, ankle_l: 150}
+  trunk_velocity: {x: [3.0, 4.5], y: [-0.8, 0.0]}
+  arm_swing: {amplitude_bw: [0, 0.25], phase: [0, 6.2832]}
+  mtp_stiffness: [0, 300]
+  stride_duration: [0.60, 0.85]
+cost:
+  - {type: MinAct, weight: 1, scale: initial}
+  # scale 1, not initial: the young run's start (study 1's tracking solution) is
+  # periodic (eps = 0), so its Periodicity term fell back to scale 1; the same
+  # scale here keeps the periodicity bar as hard as for the young run (the aged
+  # model from the young solution starts far from periodic).
+  - {type: Periodicity, weight: 2, scale: 1}
+  - {type: PassiveMoments, weight: 0.01, scale: initial}
+  # eps_speed = (v - v_young)^2 with v_young the young run's speed_m_per_s. A
+  # fixed scale (the young speed may be met at the start, so "initial" could
+  # divide by ~0): a 0.01 m/s error costs as much as the initial MinAct term,
+  # 1 % of 3.5 m/s about 12 times as much (the bar is 1 %).
+  - {type: TargetSpeed, weight: 1, scale: 1.0e-4, from_summary: ../study1/results/minact/summary.yaml}
+optimizer: {type: cmaes, sigma0: 0.03}
+budget: {evaluations: 1000000, wall_seconds: 3500}
+seed: 31
+checkpoint: {every_seconds: 60}

@@ -1,0 +1,29 @@
+# Study 3 (virtual aging), strengthened older: the older problem (aged model,
+# MinAct with the periodicity, passive-moment and target-speed penalties) from
+# the older solution, with the hamstrings, soleus and gastrocnemius given back
+# their young PCSA and specific tension (so their young Fo and muscle mass);
+# every other aging change stays (their FT and vmax too).
+name: strengthened
+model: ../../models/runner2d.yaml
+model_changes:
+  - {transform: aging, file: ../../models/transforms.yaml}
+  - {muscles: [HAM, SOL, GAS], restore: [pcsa, specific_tension], from: ../../models/runner2d.yaml}
+start: results/older/best.yaml
+reference: ../../data/reference/running_3.5ms_4subjects_mean_sd.csv   # for the report only
+variables:
+  excitations: true
+  initial_angles: {trunk: 5}
+  initial_speeds: {trunk: 60, hip_r: 60, knee_r: 150, ankle_r: 150, hip_l: 100, knee_l: 200, ankle_l: 150}
+  trunk_velocity: {x: [3.0, 4.5], y: [-0.8, 0.0]}
+  arm_swing: {amplitude_bw: [0, 0.25], phase: [0, 6.2832]}
+  mtp_stiffness: [0, 300]
+  stride_duration: [0.60, 0.85]
+cost:
+  - {type: MinAct, weight: 1, scale: initial}
+  - {type: Periodicity, weight: 2, scale: 1}      # as older.yaml
+  - {type: PassiveMoments, weight: 0.01, scale: initial}
+  - {type: TargetSpeed, weight: 1, scale: 1.0e-4, from_summary: ../study1/results/minact/summary.yaml}
+optimizer: {type: cmaes, sigma0: 0.03}
+budget: {evaluations: 1000000, wall_seconds: 3500}
+seed: 41
+checkpoint: {every_seconds: 60}
