@@ -340,6 +340,9 @@ struct KnownStep {
     const RunnerModel& m = sharedModel();
     StepResult step;
     std::vector<double> act, force, rate;
+    // SEC strain: a half sine over the step, peaking at t = 0.175 s (a sample).
+    static constexpr double kPiStep = 3.14159265358979323846;
+    static double strainAmplitude(std::size_t i) { return 0.01 * (1 + i % 5); }
     KnownStep() {
         const int footR = footIndex(m, "r");
         const double BW = m.bodyWeight();
@@ -359,6 +362,7 @@ struct KnownStep {
             for (std::size_t i = 0; i < nm; ++i) {
                 s.excitation[i] = s.activation[i] = act[i];
                 s.tendonForce[i] = force[i];
+                s.tendonStrain[i] = strainAmplitude(i) * std::sin(kPiStep * s.t / 0.35);
                 s.metabolicRate[i] = rate[i];
                 s.fiberLength[i] = m.muscles()[i]->optimalFiberLength();
             }
@@ -392,6 +396,13 @@ TEST(StepMeasures, SpeedEnergyAndCostOfTransportOfAKnownStep) {
     // Peak stress: max F / PCSA over both sides [N/cm^2].
     const double pcsa = k.m.muscles()[vasR]->pcsa() * 1e4;
     EXPECT_NEAR(r.muscles.at("VAS").peakStressNPerCm2, std::max(k.force[vasR], k.force[vasL]) / pcsa, 1e-9);
+    // Peak SEC strain: max over the stride and both sides of (L_SE - Ls)/Ls.
+    for (const char* g : {"VAS", "HAM", "SOL"}) {
+        const int ir = muscleIndex(k.m, std::string(g) + "_r"), il = muscleIndex(k.m, std::string(g) + "_l");
+        EXPECT_NEAR(r.muscles.at(g).peakSecStrain,
+                    std::max(KnownStep::strainAmplitude(ir), KnownStep::strainAmplitude(il)), 1e-9)
+            << g;
+    }
 }
 
 // Impact peak and loading rate (analysis.md: mean slope from 20 % to 80 % of
