@@ -74,6 +74,10 @@ if(EXISTS /usr/bin/python3)
   add_test(NAME plot_study COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/plot_study_test.py
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(plot_study PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+  # study 3's figures and README table on stand-in results (~5 s CPU)
+  add_test(NAME plot_study3 COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/plot_study3_test.py
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(plot_study3 PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 else()
   message(STATUS "plot_study test not registered: no /usr/bin/python3")
 endif()
