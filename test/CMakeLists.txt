@@ -41,6 +41,7 @@ stride_test(test_optimizers SOURCES test_optimizers.cpp LIBS stride_optimizers)
 stride_test(test_objectives SOURCES test_objectives.cpp LIBS stride_optimize)
 stride_test(test_optimize_job SOURCES test_optimize_job.cpp LIBS stride_optimize)
 stride_test(test_sweep SOURCES test_sweep.cpp LIBS stride_optimize)
+stride_test(test_model_changes SOURCES test_model_changes.cpp LIBS stride_optimize)
 
 # --- stability ---
 stride_test(test_stability SOURCES test_stability.cpp LIBS stride_stability)
@@ -73,6 +74,10 @@ if(EXISTS /usr/bin/python3)
   add_test(NAME plot_study COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/plot_study_test.py
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(plot_study PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+  # study 3's figures and README table on stand-in results (~5 s CPU)
+  add_test(NAME plot_study3 COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/plot_study3_test.py
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(plot_study3 PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 else()
   message(STATUS "plot_study test not registered: no /usr/bin/python3")
 endif()
