@@ -7,6 +7,7 @@
 
 #include "common/config.h"
 #include "optimize/design_variables.h"
+#include "optimize/model_changes.h"  // applyModelChanges
 #include "optimize/optimizer.h"
 #include "optimize/sweep.h"
 #include "simulate/run.h"
@@ -62,12 +63,5 @@ struct Experiment {
     // YAML text of the changed model (for DIR/model.yaml).
     std::string modelYaml() const;
 };
-
-// Apply a `model_changes:` list to a model tree (a deep copy is changed):
-// `{muscles: all | [names], set|scale: {key: value}}` (a switch such as
-// force_velocity is set with true/false), `{path: a.b.c, value: V}` (a number
-// or switch for a single value, a list or map for a list or map) and
-// `{path: a.b, append: V}` (V added to the list at the path).
-YAML::Node applyModelChanges(const Config& modelFile, const Config& changes);
 
 }  // namespace stride
