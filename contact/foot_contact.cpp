@@ -149,6 +149,28 @@ double FootContactElement::lowestPointHeight(const SimTK::State& s) const {
     return lowest;
 }
 
+void FootContactElement::pointMotions(const SimTK::State& s, std::vector<ContactPointMotion>& out) const {
+    out.resize(points_.size());
+    for (std::size_t i = 0; i < points_.size(); ++i) {
+        const Point& p = points_[i];
+        const SimTK::Vec3 r = p.body.findStationLocationInGround(s, p.station);
+        const SimTK::Vec3 v = p.body.findStationVelocityInGround(s, p.station);
+        out[i] = {SimTK::Vec2(r[0], r[1]), SimTK::Vec2(v[0], v[1])};
+    }
+}
+
+// The same sum as computeFootContact, without its per-point storage.
+SimTK::Vec2 FootContactElement::forceAt(const std::vector<ContactPointMotion>& points) const {
+    SimTK::Vec2 total(0);
+    for (const ContactPointMotion& m : points) {
+        const ContactPointForce f = contactPointForce(
+            law_, ContactPointKinematics{m.position[0], m.position[1], m.velocity[0], m.velocity[1]});
+        total[0] += f.fx;
+        total[1] += f.fy;
+    }
+    return total;
+}
+
 void FootContactElement::outputNames(std::vector<std::string>& names) const {
     for (const Point& p : points_) {
         names.push_back(name_ + "." + p.name + ".fx");

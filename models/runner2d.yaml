@@ -217,11 +217,15 @@ energetics:
 # How a step is simulated (simulation.md).
 simulation:
   # ros2: stride's linearly implicit W-method (simulate/ros2_integrator.h),
-  # about 25x faster than rk_merson at 1e-3 and within 0.1 deg and 0.02 BW of a
+  # about 30x faster than rk_merson at 1e-3 and within 0.1 deg and 0.02 BW of a
   # 1e-8 reference (`stride bench`). Simbody's: rk_merson | rk_feldberg | rk3 |
   # rk2 | cpodes | semi_explicit_euler2 | verlet | explicit_euler.
   integrator: ros2
-  accuracy: 2.0e-2            # ros2: local error per step, weights 1 rad/m (q), 10 rad/s (u), |z| (z)
+  # ros2: local error per step, weights 1 rad/m (q), 10 rad/s (u), |z| (z). Its
+  # max_step, not this, sets the accuracy of the shipped step (0.09 deg at 0.1
+  # and at 0.02); 0.1 only spares the small steps of the stiff transients
+  # (197 steps instead of 248 on the shipped solution).
+  accuracy: 0.1
   max_step: 0.002             # [s] ros2 records at its steps and interpolates onto the output grid
   max_steps: 200000           # integrator steps per simulation (cap)
   max_cpu_seconds: 20.0       # CPU time per simulation (cap; not wall time, so load does not change results)

@@ -22,6 +22,7 @@ SimulationSettings settingsFor(const RunnerModel& model, const SimulateOptions& 
         s.integrator = opt.integrator;
     }
     if (opt.accuracy > 0) s.accuracy = opt.accuracy;
+    if (opt.maxStep > 0) s.maxStep = opt.maxStep;
     return s;
 }
 

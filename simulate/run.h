@@ -14,6 +14,7 @@ struct SimulateOptions {
     int fullStride = -1;        // -1: the model file's setting, 0 or 1 to override
     std::string integrator;     // empty: the model file's setting
     double accuracy = 0;        // 0: the model file's setting
+    double maxStep = 0;         // [s] 0: the model file's setting
 };
 
 struct SimulationRun {

@@ -9,7 +9,10 @@
 // - the implicit terms are what make 1 ms steps stable: without them the same
 //   method with the same steps blows up;
 // - the shipped default meets the accuracy bars of the speed issue against a
-//   tight RK-Merson reference (0.5 deg, 0.02 BW, 0.5 %).
+//   tight RK-Merson reference (0.5 deg, 0.02 BW, 0.5 %);
+// - a foot's contact law at a State's point motions is the State's force (the
+//   sampler evaluates it between steps), and the samples between steps
+//   converge to a tight reference as max_step shrinks.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -260,6 +263,100 @@ TEST(Ros2Integrator, ShippedDefaultMeetsTheAccuracyBarsAgainstATightReference) {
     EXPECT_LT(d.cotRelative, 0.005);
     // And it is the cheaper one: fewer derivative evaluations by far.
     EXPECT_LT(4 * ra.realizations, rb.realizations);
+}
+
+// The sampler evaluates a foot's contact law at interpolated point motions
+// between integrator steps; that is only right if the law at a State's own
+// point motions is the force the State applies, and if it depends on nothing
+// else (a point lifted off the ground carries no force).
+TEST(FootContactPointwise, ForceAtAStatesPointMotionsIsItsForce) {
+    const RunnerModel& m = sharedModel();
+    const SimTK::State s = stateAt(m, 0.03);  // right foot in stance
+    double loaded = 0;
+    for (const FootGroundContact* foot : m.feet()) {
+        ASSERT_TRUE(foot->forceIsPointwise());
+        std::vector<ContactPointMotion> points;
+        foot->pointMotions(s, points);
+        ASSERT_EQ(static_cast<int>(points.size()), foot->numPoints());
+        const SimTK::Vec2 f = foot->force(s);
+        const SimTK::Vec2 g = foot->forceAt(points);
+        EXPECT_EQ(f[0], g[0]) << foot->side();
+        EXPECT_EQ(f[1], g[1]) << foot->side();
+        loaded = std::max(loaded, f[1]);
+        for (auto& p : points) p.position[1] = std::max(p.position[1], 0.0) + 0.01;
+        EXPECT_EQ(foot->forceAt(points)[1], 0.0) << foot->side();
+        EXPECT_EQ(foot->forceAt(points)[0], 0.0) << foot->side();
+    }
+    EXPECT_GT(loaded, 0.5 * m.bodyWeight());
+}
+
+namespace {
+
+// RMS over the samples of the GRF (both feet, both components) [BW] and of the
+// joint angles [deg] against a reference with the same sample times.
+void sampleErrors(const RunnerModel& m, const StepResult& r, const StepResult& ref, double& grfBW,
+                  double& angleDeg) {
+    double g = 0, a = 0;
+    int ng = 0, na = 0;
+    const std::size_t n = std::min(r.samples.size(), ref.samples.size());
+    for (std::size_t k = 0; k < n; ++k) {
+        const Sample& x = r.samples[k];
+        const Sample& y = ref.samples[k];
+        EXPECT_NEAR(x.t, y.t, 1e-12);
+        for (std::size_t f = 0; f < x.footForce.size(); ++f)
+            for (int c = 0; c < 2; ++c, ++ng) {
+                const double e = (x.footForce[f][c] - y.footForce[f][c]) / m.bodyWeight();
+                g += e * e;
+            }
+        for (const Coordinate& c : m.coordinates())
+            if (c.isAngle) {
+                const double e = (x.q[c.q] - y.q[c.q]) * 180 / SimTK::Pi;
+                a += e * e;
+                ++na;
+            }
+    }
+    grfBW = std::sqrt(g / std::max(ng, 1));
+    angleDeg = std::sqrt(a / std::max(na, 1));
+}
+
+}  // namespace
+
+// The samples between ros2's steps (GRF from the contact law at the
+// interpolated point motions, angles cubic Hermite in qdot) approach the
+// dense output of a tight reference as the steps shrink.
+TEST(Ros2Sampling, SamplesBetweenStepsConvergeToTheReferenceAsMaxStepShrinks) {
+    const RunnerModel& m = sharedModel();
+    StepSimulator probe(m, settingsFor(m, {}));
+    SimTK::State s0;
+    std::string why;
+    ASSERT_EQ(probe.initialState(runningSolution(), s0, why), StepStatus::Ok) << why;
+    const double T = 0.1;  // heel-strike, loading and mid-stance
+    SimulateOptions tight;
+    tight.integrator = "rk_merson";
+    tight.accuracy = 1e-9;
+    const StepResult ref = StepSimulator(m, settingsFor(m, tight)).simulateFrom(s0, T);
+    ASSERT_TRUE(ref.ok()) << ref.reason;
+    double grf[3], angle[3];
+    const double maxStep[3] = {4e-3, 2e-3, 1e-3};
+    for (int i = 0; i < 3; ++i) {
+        SimulateOptions o;
+        o.maxStep = maxStep[i];
+        const StepResult r = StepSimulator(m, settingsFor(m, o)).simulateFrom(s0, T);
+        ASSERT_TRUE(r.ok()) << r.reason;
+        ASSERT_EQ(r.samples.size(), ref.samples.size());
+        sampleErrors(m, r, ref, grf[i], angle[i]);
+    }
+    // Measured: GRF 0.052, 0.026, 0.013 BW and angles 0.090, 0.047, 0.037 deg
+    // (first order in stance, where the stiff contact modes reduce the order;
+    // the angles level off where the accuracy, not max_step, sets the steps).
+    const std::string all = "GRF " + std::to_string(grf[0]) + " " + std::to_string(grf[1]) + " " +
+                            std::to_string(grf[2]) + ", angles " + std::to_string(angle[0]) + " " +
+                            std::to_string(angle[1]) + " " + std::to_string(angle[2]);
+    EXPECT_LT(grf[1], 0.75 * grf[0]) << all;
+    EXPECT_LT(grf[2], 0.75 * grf[1]) << all;
+    EXPECT_LT(angle[1], 0.75 * angle[0]) << all;
+    EXPECT_LT(angle[2], angle[1]) << all;
+    EXPECT_LT(grf[2], 0.02) << all;
 }
 
 TEST(CompareStrides, IdenticalIsZeroAndAnOffsetIsItsRms) {
