@@ -6,6 +6,7 @@
 #include "model/build_context.h"
 #include "model/builtin_elements.h"
 #include "model/runner_model.h"
+#include "model/state_values.h"
 
 namespace stride {
 
@@ -28,7 +29,7 @@ void FootContactElement::realizeTopology(SimTK::State& s) const {
 const FootContactForces& FootContactElement::forces(const SimTK::State& s) const {
     if (!s.isCacheValueRealized(forceSubsystem_, cacheIndex_)) {
         Cache& c =
-            SimTK::Value<Cache>::updDowncast(s.updCacheEntry(forceSubsystem_, cacheIndex_)).upd();
+            updStateValue<Cache>(s.updCacheEntry(forceSubsystem_, cacheIndex_));
         for (std::size_t i = 0; i < points_.size(); ++i) {
             const Point& p = points_[i];
             const SimTK::Vec3 r = p.body.findStationLocationInGround(s, p.station);
@@ -38,9 +39,7 @@ const FootContactForces& FootContactElement::forces(const SimTK::State& s) const
         computeFootContact(law_, c.kinematics, c.forces);
         s.markCacheValueRealized(forceSubsystem_, cacheIndex_);
     }
-    return SimTK::Value<Cache>::downcast(s.getCacheEntry(forceSubsystem_, cacheIndex_))
-        .get()
-        .forces;
+    return stateValue<Cache>(s.getCacheEntry(forceSubsystem_, cacheIndex_)).forces;
 }
 
 void FootContactElement::calcForce(const SimTK::State& s,
@@ -102,7 +101,7 @@ void FootContactElement::addImplicitJacobians(const SimTK::State& s,
                                               ImplicitJacobians& jac) const {
     const FootContactForces& f = forces(s);
     const auto& kinematics =
-        SimTK::Value<Cache>::downcast(s.getCacheEntry(forceSubsystem_, cacheIndex_)).get().kinematics;
+        stateValue<Cache>(s.getCacheEntry(forceSubsystem_, cacheIndex_)).kinematics;
     const int nu = s.getNU();
     std::vector<double> jx(nu), jy(nu);
     for (std::size_t i = 0; i < points_.size(); ++i) {
@@ -157,18 +156,6 @@ void FootContactElement::pointMotions(const SimTK::State& s, std::vector<Contact
         const SimTK::Vec3 v = p.body.findStationVelocityInGround(s, p.station);
         out[i] = {SimTK::Vec2(r[0], r[1]), SimTK::Vec2(v[0], v[1])};
     }
-}
-
-// The same sum as computeFootContact, without its per-point storage.
-SimTK::Vec2 FootContactElement::forceAt(const std::vector<ContactPointMotion>& points) const {
-    SimTK::Vec2 total(0);
-    for (const ContactPointMotion& m : points) {
-        const ContactPointForce f = contactPointForce(
-            law_, ContactPointKinematics{m.position[0], m.position[1], m.velocity[0], m.velocity[1]});
-        total[0] += f.fx;
-        total[1] += f.fy;
-    }
-    return total;
 }
 
 void FootContactElement::outputNames(std::vector<std::string>& names) const {

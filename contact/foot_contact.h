@@ -43,9 +43,7 @@ public:
     SimTK::Vec2 pointForce(const SimTK::State& s, int i) const override;
     double centerOfPressureX(const SimTK::State& s) const override;
     double lowestPointHeight(const SimTK::State& s) const override;
-    bool forceIsPointwise() const override { return true; }
     void pointMotions(const SimTK::State& s, std::vector<ContactPointMotion>& out) const override;
-    SimTK::Vec2 forceAt(const std::vector<ContactPointMotion>& points) const override;
 
     // OutputSource: "<name>.<point>.fx", "<name>.<point>.fy" per point, then
     // "<name>.fx", "<name>.fy", "<name>.cop_x" (NaN without load).

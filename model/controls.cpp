@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "model/state_values.h"
+
 namespace stride {
 
 double ControlValues::excitation(int channel, double t, double phaseShift) const {
@@ -24,13 +26,11 @@ void ControlsElement::realizeTopology(SimTK::State& s) const {
 }
 
 const ControlValues& ControlsElement::get(const SimTK::State& s) const {
-    return SimTK::Value<ControlValues>::downcast(
-        s.getDiscreteVariable(forces_, index_));
+    return stateValue<ControlValues>(s.getDiscreteVariable(forces_, index_));
 }
 
 ControlValues& ControlsElement::upd(SimTK::State& s) const {
-    return SimTK::Value<ControlValues>::updDowncast(
-        s.updDiscreteVariable(forces_, index_));
+    return updStateValue<ControlValues>(s.updDiscreteVariable(forces_, index_));
 }
 
 }  // namespace stride

@@ -80,19 +80,11 @@ public:
     // Lowest height of the foot's contact points at a State realized to Position [m].
     virtual double lowestPointHeight(const SimTK::State& s) const = 0;
 
-    // A foot whose ground force is a function of its points' positions and
-    // velocities alone (a stateless law) says so here. The sampler then
-    // interpolates the points' motion between integrator steps and evaluates
-    // the law at the output times, which keeps the sampled force exact in the
-    // interpolated kinematics where a linear interpolation of the force itself
-    // would cut the peaks of an impact (simulate/step.cpp).
-    virtual bool forceIsPointwise() const { return false; }
-    // The motion of every point at a State realized to Stage::Velocity
-    // (numPoints() entries; only for a pointwise force).
+    // The ground-plane position and velocity of every point at a State
+    // realized to Stage::Velocity (numPoints() entries; none from a foot that
+    // does not implement it). The ros2 sampler reads them to tell when both
+    // feet are clear of the ground (simulation: max_step_flight).
     virtual void pointMotions(const SimTK::State&, std::vector<ContactPointMotion>& out) const { out.clear(); }
-    // The ground force (F_x, F_y) [N] the law gives for these point positions
-    // and velocities; equals force(s) for the motions of State s.
-    virtual SimTK::Vec2 forceAt(const std::vector<ContactPointMotion>&) const { return SimTK::Vec2(0); }
 };
 
 }  // namespace stride

@@ -224,9 +224,10 @@ simulation:
   # ros2: local error per step, weights 1 rad/m (q), 10 rad/s (u), |z| (z). Its
   # max_step, not this, sets the accuracy of the shipped step (0.09 deg at 0.1
   # and at 0.02); 0.1 only spares the small steps of the stiff transients
-  # (197 steps instead of 248 on the shipped solution).
+  # (196 steps instead of 248 on the shipped solution).
   accuracy: 0.1
   max_step: 0.002             # [s] ros2 records at its steps and interpolates onto the output grid
+  max_step_flight: 0.006      # [s] ros2, while both feet are clear of the ground (smooth; 179 steps instead of 197)
   max_steps: 200000           # integrator steps per simulation (cap)
   max_cpu_seconds: 20.0       # CPU time per simulation (cap; not wall time, so load does not change results)
   fall:                       # a fall ends the step early

@@ -7,6 +7,7 @@
 #include "model/builtin_elements.h"
 #include "model/controls.h"
 #include "model/runner_model.h"
+#include "model/state_values.h"
 #include "musclemodel/hill_config.h"
 
 namespace stride {
@@ -44,7 +45,7 @@ void HillMuscle::realizeTopology(SimTK::State& s) const {
 }
 
 void HillMuscle::realizePosition(const SimTK::State& s) const {
-    PositionValues& pos = Value<PositionValues>::updDowncast(s.updCacheEntry(forces_, positionCache_));
+    PositionValues& pos = updStateValue<PositionValues>(s.updCacheEntry(forces_, positionCache_));
     double t[hill::MusclePathPolynomial::kMaxCoordinates] = {0, 0};
     for (std::size_t j = 0; j < coordinates_.size(); ++j) {
         const HillPathCoordinate& c = coordinates_[j];
@@ -67,7 +68,7 @@ void HillMuscle::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialV
     // the energetics against an out-of-range node value.
     const double u = std::min(1.0, std::max(0.0, controls_.excitation(s, channel_, phaseShift_)));
 
-    DynamicsValues& d = Value<DynamicsValues>::updDowncast(s.updCacheEntry(forces_, dynamicsCache_));
+    DynamicsValues& d = updStateValue<DynamicsValues>(s.updCacheEntry(forces_, dynamicsCache_));
     d.excitation = u;
     d.activation = a;
     d.fiberLength = L;
@@ -159,11 +160,11 @@ double HillMuscle::isometricFiberLength(const SimTK::State& s, double a) const {
 }
 
 const HillMuscle::DynamicsValues& HillMuscle::dynamics(const SimTK::State& s) const {
-    return Value<DynamicsValues>::downcast(s.getCacheEntry(forces_, dynamicsCache_));
+    return stateValue<DynamicsValues>(s.getCacheEntry(forces_, dynamicsCache_));
 }
 
 const HillMuscle::PositionValues& HillMuscle::position(const SimTK::State& s) const {
-    return Value<PositionValues>::downcast(s.getCacheEntry(forces_, positionCache_));
+    return stateValue<PositionValues>(s.getCacheEntry(forces_, positionCache_));
 }
 
 void HillMuscle::outputNames(std::vector<std::string>& names) const {

@@ -4,6 +4,7 @@
 
 #include "model/builtin_elements.h"
 #include "model/runner_model.h"
+#include "model/state_values.h"
 
 namespace stride {
 
@@ -45,7 +46,7 @@ const std::array<double, kPassiveJointCount>& RienerEdrichElement::moments(
     using Moments = std::array<double, kPassiveJointCount>;
     if (!s.isCacheValueRealized(forceSubsystem_, cacheIndex_)) {
         Moments& m =
-            SimTK::Value<Moments>::updDowncast(s.updCacheEntry(forceSubsystem_, cacheIndex_)).upd();
+            updStateValue<Moments>(s.updCacheEntry(forceSubsystem_, cacheIndex_));
         const RienerEdrichAngles phi = angles(s);
         for (PassiveJoint j : kJoints) {
             const int i = static_cast<int>(j);
@@ -53,7 +54,7 @@ const std::array<double, kPassiveJointCount>& RienerEdrichElement::moments(
         }
         s.markCacheValueRealized(forceSubsystem_, cacheIndex_);
     }
-    return SimTK::Value<Moments>::downcast(s.getCacheEntry(forceSubsystem_, cacheIndex_)).get();
+    return stateValue<Moments>(s.getCacheEntry(forceSubsystem_, cacheIndex_));
 }
 
 void RienerEdrichElement::passiveMomentNames(std::vector<std::string>& names) const {

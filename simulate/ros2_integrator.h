@@ -56,6 +56,9 @@ public:
     void stepTo(double t, int stepLimit = 1000);
     // Take one accepted step, of at most maxStep and not beyond tMax.
     void step(double tMax) { stepTo(std::min(tMax, time() + 2 * opt_.maxStep), 1); }
+    // Change the longest step from the next step on (the step-size
+    // controller's h carries over, capped by the new bound).
+    void setMaxStep(double h) { opt_.maxStep = h; }
 
     // The current state, realized to Stage::Acceleration.
     const SimTK::State& state() const { return state_; }

@@ -26,7 +26,7 @@ SimulationSettings SimulationSettings::fromConfig(const Config& block) {
 }
 
 void SimulationSettings::override(const Config& b) {
-    b.allowOnly({"integrator", "accuracy", "max_step", "max_steps", "max_cpu_seconds", "fall",
+    b.allowOnly({"integrator", "accuracy", "max_step", "max_step_flight", "max_steps", "max_cpu_seconds", "fall",
                  "contact_threshold_bw", "sample_interval", "full_stride"});
     if (b.has("integrator")) {
         integrator = b.string("integrator");
@@ -35,6 +35,7 @@ void SimulationSettings::override(const Config& b) {
     }
     if (b.has("accuracy")) accuracy = b.inRange("accuracy", 1e-14, 1.0);
     if (b.has("max_step")) maxStep = b.positive("max_step");
+    if (b.has("max_step_flight")) maxStepFlight = b.positive("max_step_flight");
     if (b.has("max_steps")) {
         maxSteps = b.integer("max_steps");
         if (maxSteps <= 0) b["max_steps"].fail("must be positive");

@@ -97,8 +97,13 @@ void lerpInto(const std::vector<T>& a, const std::vector<T>& b, double w, std::v
 }
 
 // The sample at time t between two recorded ones (a.t <= t <= b.t), linear
-// in every quantity (StepSimulator::interpolateKnots refines the kinematics
-// and the GRF).
+// in every quantity: the recorded steps are at most max_step (2 ms) apart, where
+// linear interpolation of q is within 1e-4 rad (5e-4 over max_step_flight's 6 ms
+// in flight), and linear outputs of q (a
+// spring's moment) stay exactly consistent with the interpolated q. (Cubic
+// Hermite q and the contact law at interpolated point motions were tried:
+// they changed the errors against a tight reference by under 3 % at 2-4 ms
+// steps, where the integration error dominates, and broke that consistency.)
 Sample interpolateSample(const Sample& a, const Sample& b, double t) {
     const double h = b.t - a.t;
     if (h <= 0) return a;
@@ -119,87 +124,7 @@ Sample interpolateSample(const Sample& a, const Sample& b, double t) {
     return s;
 }
 
-// Cubic Hermite interpolation on [0, h] at s = (t - t_a)/h of a value with
-// known derivatives at both ends: exact for cubics, error O(h^4) against
-// O(h^2) for the linear interpolation.
-struct HermiteWeights {
-    double a, da, b, db;  // value = a p_a + da h p'_a + b p_b + db h p'_b
-    HermiteWeights(double s, double h) {
-        const double s2 = s * s, s3 = s2 * s;
-        a = 2 * s3 - 3 * s2 + 1;
-        da = h * (s3 - 2 * s2 + s);
-        b = -2 * s3 + 3 * s2;
-        db = h * (s3 - s2);
-    }
-    template <class T>
-    T operator()(const T& pa, const T& ma, const T& pb, const T& mb) const {
-        return a * pa + da * ma + b * pb + db * mb;
-    }
-};
-
 }  // namespace
-
-// A recorded integrator step: the sample there and the time derivatives of
-// the quantities that are interpolated by cubic Hermite between steps.
-struct StepKnot {
-    Sample sample;
-    std::vector<double> qdot, udot;
-    std::vector<std::vector<ContactPointMotion>> feet;  // per foot (empty: not pointwise)
-};
-
-void StepSimulator::recordKnot(const SimTK::State& s, Detail detail, StepKnot& k) const {
-    record(s, detail, k.sample);
-    k.qdot.assign(&s.getQDot()[0], &s.getQDot()[0] + s.getNQ());
-    k.udot.assign(&s.getUDot()[0], &s.getUDot()[0] + s.getNU());
-    k.feet.resize(model_.feet().size());
-    for (std::size_t f = 0; f < model_.feet().size(); ++f) {
-        const FootGroundContact* foot = model_.feet()[f];
-        if (foot->forceIsPointwise()) foot->pointMotions(s, k.feet[f]);
-        else k.feet[f].clear();
-    }
-}
-
-// The sample at time t between two recorded steps (a.t <= t <= b.t). The
-// coordinates, speeds and CoM position are cubic Hermite in their known
-// derivatives (qdot, udot, the CoM velocity; the CoM acceleration would cost
-// a sixth of a realization per step and only the external work reads the
-// CoM velocity). A pointwise foot's GRF is
-// its contact law at the contact points' interpolated motion, so the sampled
-// force is the law's at the sampled kinematics (zero while a point is above
-// the ground) instead of a chord between two steps' forces. The points'
-// positions are Hermite in their velocities, their velocities linear: a
-// stance point's acceleration carries the stiff friction and damping modes,
-// which the L-stable integrator damps at its steps but which a Hermite
-// velocity would replay between them (measured: GRF_x error 0.026 BW against
-// 0.017 with linear velocities at 2 ms steps). Everything else is linear.
-Sample StepSimulator::interpolateKnots(const StepKnot& ka, const StepKnot& kb, double t) const {
-    const Sample& a = ka.sample;
-    const Sample& b = kb.sample;
-    Sample s = interpolateSample(a, b, t);
-    const double h = b.t - a.t;
-    if (h <= 0) return s;
-    const double x = (t - a.t) / h;
-    const HermiteWeights w(x, h);
-    for (std::size_t i = 0; i < s.q.size() && i < ka.qdot.size(); ++i)
-        s.q[i] = w(a.q[i], ka.qdot[i], b.q[i], kb.qdot[i]);
-    for (std::size_t i = 0; i < s.u.size() && i < ka.udot.size(); ++i)
-        s.u[i] = w(a.u[i], ka.udot[i], b.u[i], kb.udot[i]);
-    s.comX = w(a.comX, a.comVx, b.comX, b.comVx);
-    s.comY = w(a.comY, a.comVy, b.comY, b.comVy);
-    std::vector<ContactPointMotion> points;
-    for (std::size_t f = 0; f < model_.feet().size() && f < s.footForce.size(); ++f) {
-        const auto& pa = ka.feet[f];
-        const auto& pb = kb.feet[f];
-        if (pa.empty() || pa.size() != pb.size()) continue;
-        points.resize(pa.size());
-        for (std::size_t i = 0; i < pa.size(); ++i) {
-            points[i].position = w(pa[i].position, pa[i].velocity, pb[i].position, pb[i].velocity);
-            points[i].velocity = (1 - x) * pa[i].velocity + x * pb[i].velocity;
-        }
-        s.footForce[f] = model_.feet()[f]->forceAt(points);
-    }
-    return s;
-}
 
 double periodicInitialActivation(const Muscle& m, const ControlValues& c) {
     const double T = c.strideDuration;
@@ -467,33 +392,49 @@ StepResult StepSimulator::simulateFrom(const SimTK::State& initial, double durat
         o.accuracy = settings_.accuracy;
         o.maxStep = settings_.maxStep;
         Ros2Integrator ros2(model_, o);
-        std::vector<StepKnot> recorded;
-        recorded.reserve(static_cast<std::size_t>(duration / settings_.maxStep) + 64);
+        // In flight the equations are smooth (no contact), so a longer step
+        // bound may apply there; a foot counts as clear when none of its
+        // points carries force or could reach the ground within two long
+        // steps at its present descent speed (with 5 mm to spare).
+        const double flightStep = std::max(settings_.maxStep, settings_.maxStepFlight);
+        std::vector<ContactPointMotion> motions;
+        auto feetClear = [&](const SimTK::State& st) {
+            for (const FootGroundContact* foot : model_.feet()) {
+                foot->pointMotions(st, motions);
+                if (motions.empty()) return false;  // a foot that does not say
+                for (const ContactPointMotion& p : motions)
+                    if (p.position[1] + 2 * flightStep * std::min(0.0, p.velocity[1]) < 0.005) return false;
+            }
+            return true;
+        };
+        std::vector<Sample> recorded;
         try {
             ros2.initialize(s);
             recorded.emplace_back();
-            recordKnot(ros2.state(), detail, recorded.back());
+            record(ros2.state(), detail, recorded.back());
             while (ros2.time() < r.targetTime - 1e-12) {
+                if (flightStep > settings_.maxStep)
+                    ros2.setMaxStep(feetClear(ros2.state()) ? flightStep : settings_.maxStep);
                 ros2.step(r.targetTime);
                 if (!withinCaps(ros2.stepsTaken())) break;
                 if (!check(ros2.state())) break;
                 recorded.emplace_back();
-                recordKnot(ros2.state(), detail, recorded.back());
+                record(ros2.state(), detail, recorded.back());
             }
         } catch (const std::exception& e) {
             integratorFailed(e);
         }
         // Onto the grid t0 + k dt, up to the last recorded time.
-        const double tLast = recorded.back().sample.t;
+        const double tLast = recorded.back().t;
         std::size_t j = 0;
         for (int k = 0; k < nSamples; ++k) {
             const double tk = k == nSamples - 1 ? r.targetTime : t0 + k * settings_.sampleInterval;
             if (tk > tLast + 1e-12) break;
-            while (j + 1 < recorded.size() && recorded[j + 1].sample.t < tk) ++j;
-            if (j + 1 >= recorded.size() || std::fabs(recorded[j].sample.t - tk) < 1e-12)
-                r.samples.push_back(recorded[j].sample);
+            while (j + 1 < recorded.size() && recorded[j + 1].t < tk) ++j;
+            if (j + 1 >= recorded.size() || std::fabs(recorded[j].t - tk) < 1e-12)
+                r.samples.push_back(recorded[j]);
             else
-                r.samples.push_back(interpolateKnots(recorded[j], recorded[j + 1], tk));
+                r.samples.push_back(interpolateSample(recorded[j], recorded[j + 1], tk));
             r.samples.back().t = tk;
         }
         r.endTime = ros2.time();

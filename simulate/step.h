@@ -16,8 +16,6 @@ namespace stride {
 enum class StepStatus { Ok, Fell, IntegratorFailed, NonFinite, StepLimit, InvalidInitialState };
 const char* statusName(StepStatus s);  // "ok", "fell", "integrator_failed", ...
 
-struct StepKnot;
-
 // What is recorded at each sample of the output grid.
 struct Sample {
     double t = 0;
@@ -71,10 +69,6 @@ public:
 
 private:
     void record(const SimTK::State& s, Detail detail, Sample& out) const;
-    // ros2: what is recorded at each integrator step (the sample and the
-    // derivatives its interpolation uses), at a State realized to Acceleration.
-    void recordKnot(const SimTK::State& s, Detail detail, StepKnot& out) const;
-    Sample interpolateKnots(const StepKnot& a, const StepKnot& b, double t) const;
     const RunnerModel& model_;
     SimulationSettings settings_;
     std::vector<std::string> outputNames_;

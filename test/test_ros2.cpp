@@ -10,9 +10,8 @@
 //   method with the same steps blows up;
 // - the shipped default meets the accuracy bars of the speed issue against a
 //   tight RK-Merson reference (0.5 deg, 0.02 BW, 0.5 %);
-// - a foot's contact law at a State's point motions is the State's force (the
-//   sampler evaluates it between steps), and the samples between steps
-//   converge to a tight reference as max_step shrinks.
+// - the samples between steps converge to a tight reference as max_step
+//   shrinks; max_step_flight changes nothing until both feet are clear.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -265,29 +264,52 @@ TEST(Ros2Integrator, ShippedDefaultMeetsTheAccuracyBarsAgainstATightReference) {
     EXPECT_LT(4 * ra.realizations, rb.realizations);
 }
 
-// The sampler evaluates a foot's contact law at interpolated point motions
-// between integrator steps; that is only right if the law at a State's own
-// point motions is the force the State applies, and if it depends on nothing
-// else (a point lifted off the ground carries no force).
-TEST(FootContactPointwise, ForceAtAStatesPointMotionsIsItsForce) {
+// The points' motions a foot reports (what the flight step bound reads) are
+// its contact points': the lowest is lowestPointHeight, and a loaded foot has
+// a point below the ground.
+TEST(FootContactPointMotions, AreItsContactPoints) {
     const RunnerModel& m = sharedModel();
     const SimTK::State s = stateAt(m, 0.03);  // right foot in stance
-    double loaded = 0;
     for (const FootGroundContact* foot : m.feet()) {
-        ASSERT_TRUE(foot->forceIsPointwise());
         std::vector<ContactPointMotion> points;
         foot->pointMotions(s, points);
         ASSERT_EQ(static_cast<int>(points.size()), foot->numPoints());
-        const SimTK::Vec2 f = foot->force(s);
-        const SimTK::Vec2 g = foot->forceAt(points);
-        EXPECT_EQ(f[0], g[0]) << foot->side();
-        EXPECT_EQ(f[1], g[1]) << foot->side();
-        loaded = std::max(loaded, f[1]);
-        for (auto& p : points) p.position[1] = std::max(p.position[1], 0.0) + 0.01;
-        EXPECT_EQ(foot->forceAt(points)[1], 0.0) << foot->side();
-        EXPECT_EQ(foot->forceAt(points)[0], 0.0) << foot->side();
+        double lowest = INFINITY;
+        for (const auto& p : points) lowest = std::min(lowest, p.position[1]);
+        EXPECT_EQ(lowest, foot->lowestPointHeight(s)) << foot->side();
+        if (foot->force(s)[1] > 0) EXPECT_LT(lowest, 0.0) << foot->side();
     }
-    EXPECT_GT(loaded, 0.5 * m.bodyWeight());
+}
+
+// max_step_flight: until the first step at which both feet are clear of the
+// ground the steps are those of max_step alone (the samples are identical);
+// after it, fewer steps; and the shipped step still meets the bars (the test
+// above runs the model file's settings, which set it).
+TEST(Ros2FlightStep, ChangesNothingWhileAFootIsOnTheGroundAndSavesStepsInFlight) {
+    const RunnerModel& m = sharedModel();
+    const Solution sol = runningSolution();
+    SimulationSettings plain = settingsFor(m, {});
+    plain.maxStepFlight = 0;
+    SimulationSettings flight = plain;
+    flight.maxStepFlight = 3 * plain.maxStep;
+    const StepResult a = StepSimulator(m, plain).simulate(sol);
+    const StepResult b = StepSimulator(m, flight).simulate(sol);
+    ASSERT_TRUE(a.ok()) << a.reason;
+    ASSERT_TRUE(b.ok()) << b.reason;
+    ASSERT_EQ(a.samples.size(), b.samples.size());
+    std::size_t firstAirborne = a.samples.size();
+    for (std::size_t k = 0; k < a.samples.size() && firstAirborne == a.samples.size(); ++k) {
+        bool loaded = false;
+        for (const auto& f : a.samples[k].footForce) loaded = loaded || f[1] > 0;
+        if (!loaded) firstAirborne = k;
+    }
+    ASSERT_LT(firstAirborne, a.samples.size()) << "the step has no flight phase";
+    ASSERT_GT(firstAirborne, a.samples.size() / 2);
+    for (std::size_t k = 0; k < firstAirborne; ++k) {
+        ASSERT_EQ(a.samples[k].q, b.samples[k].q) << "t = " << a.samples[k].t;
+        ASSERT_EQ(a.samples[k].footForce, b.samples[k].footForce) << "t = " << a.samples[k].t;
+    }
+    EXPECT_LT(b.integratorSteps, a.integratorSteps);
 }
 
 namespace {
@@ -321,8 +343,7 @@ void sampleErrors(const RunnerModel& m, const StepResult& r, const StepResult& r
 
 }  // namespace
 
-// The samples between ros2's steps (GRF from the contact law at the
-// interpolated point motions, angles cubic Hermite in qdot) approach the
+// The samples between ros2's steps (linear between its steps) approach the
 // dense output of a tight reference as the steps shrink.
 TEST(Ros2Sampling, SamplesBetweenStepsConvergeToTheReferenceAsMaxStepShrinks) {
     const RunnerModel& m = sharedModel();
@@ -341,7 +362,9 @@ TEST(Ros2Sampling, SamplesBetweenStepsConvergeToTheReferenceAsMaxStepShrinks) {
     for (int i = 0; i < 3; ++i) {
         SimulateOptions o;
         o.maxStep = maxStep[i];
-        const StepResult r = StepSimulator(m, settingsFor(m, o)).simulateFrom(s0, T);
+        SimulationSettings set = settingsFor(m, o);
+        set.maxStepFlight = 0;
+        const StepResult r = StepSimulator(m, set).simulateFrom(s0, T);
         ASSERT_TRUE(r.ok()) << r.reason;
         ASSERT_EQ(r.samples.size(), ref.samples.size());
         sampleErrors(m, r, ref, grf[i], angle[i]);
