@@ -43,6 +43,7 @@ public:
     SimTK::Vec2 pointForce(const SimTK::State& s, int i) const override;
     double centerOfPressureX(const SimTK::State& s) const override;
     double lowestPointHeight(const SimTK::State& s) const override;
+    void pointMotions(const SimTK::State& s, std::vector<ContactPointMotion>& out) const override;
 
     // OutputSource: "<name>.<point>.fx", "<name>.<point>.fy" per point, then
     // "<name>.fx", "<name>.fy", "<name>.cop_x" (NaN without load).

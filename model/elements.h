@@ -6,6 +6,7 @@
 #include <Simbody.h>
 
 #include <string>
+#include <vector>
 
 namespace stride {
 
@@ -60,6 +61,11 @@ public:
     virtual std::string fiberLengthStateName() const { return name() + ".fiber_length"; }
 };
 
+// Motion of one contact point in the ground plane [m, m/s].
+struct ContactPointMotion {
+    SimTK::Vec2 position, velocity;
+};
+
 // One foot's contact with the ground.
 class FootGroundContact {
 public:
@@ -73,6 +79,12 @@ public:
     virtual double centerOfPressureX(const SimTK::State& s) const = 0;      // NaN if no load
     // Lowest height of the foot's contact points at a State realized to Position [m].
     virtual double lowestPointHeight(const SimTK::State& s) const = 0;
+
+    // The ground-plane position and velocity of every point at a State
+    // realized to Stage::Velocity (numPoints() entries; none from a foot that
+    // does not implement it). The ros2 sampler reads them to tell when both
+    // feet are clear of the ground (simulation: max_step_flight).
+    virtual void pointMotions(const SimTK::State&, std::vector<ContactPointMotion>& out) const { out.clear(); }
 };
 
 }  // namespace stride

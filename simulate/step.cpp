@@ -98,8 +98,12 @@ void lerpInto(const std::vector<T>& a, const std::vector<T>& b, double w, std::v
 
 // The sample at time t between two recorded ones (a.t <= t <= b.t), linear
 // in every quantity: the recorded steps are at most max_step (2 ms) apart, where
-// linear interpolation of q is within 1e-4 rad, and linear outputs of q (a
-// spring's moment) stay exactly consistent with the interpolated q.
+// linear interpolation of q is within 1e-4 rad (5e-4 over max_step_flight's 6 ms
+// in flight), and linear outputs of q (a
+// spring's moment) stay exactly consistent with the interpolated q. (Cubic
+// Hermite q and the contact law at interpolated point motions were tried:
+// they changed the errors against a tight reference by under 3 % at 2-4 ms
+// steps, where the integration error dominates, and broke that consistency.)
 Sample interpolateSample(const Sample& a, const Sample& b, double t) {
     const double h = b.t - a.t;
     if (h <= 0) return a;
@@ -388,12 +392,29 @@ StepResult StepSimulator::simulateFrom(const SimTK::State& initial, double durat
         o.accuracy = settings_.accuracy;
         o.maxStep = settings_.maxStep;
         Ros2Integrator ros2(model_, o);
+        // In flight the equations are smooth (no contact), so a longer step
+        // bound may apply there; a foot counts as clear when none of its
+        // points carries force or could reach the ground within two long
+        // steps at its present descent speed (with 5 mm to spare).
+        const double flightStep = std::max(settings_.maxStep, settings_.maxStepFlight);
+        std::vector<ContactPointMotion> motions;
+        auto feetClear = [&](const SimTK::State& st) {
+            for (const FootGroundContact* foot : model_.feet()) {
+                foot->pointMotions(st, motions);
+                if (motions.empty()) return false;  // a foot that does not say
+                for (const ContactPointMotion& p : motions)
+                    if (p.position[1] + 2 * flightStep * std::min(0.0, p.velocity[1]) < 0.005) return false;
+            }
+            return true;
+        };
         std::vector<Sample> recorded;
         try {
             ros2.initialize(s);
             recorded.emplace_back();
             record(ros2.state(), detail, recorded.back());
             while (ros2.time() < r.targetTime - 1e-12) {
+                if (flightStep > settings_.maxStep)
+                    ros2.setMaxStep(feetClear(ros2.state()) ? flightStep : settings_.maxStep);
                 ros2.step(r.targetTime);
                 if (!withinCaps(ros2.stepsTaken())) break;
                 if (!check(ros2.state())) break;

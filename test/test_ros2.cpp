@@ -9,7 +9,9 @@
 // - the implicit terms are what make 1 ms steps stable: without them the same
 //   method with the same steps blows up;
 // - the shipped default meets the accuracy bars of the speed issue against a
-//   tight RK-Merson reference (0.5 deg, 0.02 BW, 0.5 %).
+//   tight RK-Merson reference (0.5 deg, 0.02 BW, 0.5 %);
+// - the samples between steps converge to a tight reference as max_step
+//   shrinks; max_step_flight changes nothing until both feet are clear.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -282,6 +284,124 @@ TEST(Ros2Integrator, ShippedDefaultMeetsTheAccuracyBarsAgainstATightReference) {
     EXPECT_LT(d.cotRelative, 0.005);
     // And it is the cheaper one: fewer derivative evaluations by far.
     EXPECT_LT(4 * ra.realizations, rb.realizations);
+}
+
+// The points' motions a foot reports (what the flight step bound reads) are
+// its contact points': the lowest is lowestPointHeight, and a loaded foot has
+// a point below the ground.
+TEST(FootContactPointMotions, AreItsContactPoints) {
+    const RunnerModel& m = sharedModel();
+    const SimTK::State s = stateAt(m, 0.03);  // right foot in stance
+    for (const FootGroundContact* foot : m.feet()) {
+        std::vector<ContactPointMotion> points;
+        foot->pointMotions(s, points);
+        ASSERT_EQ(static_cast<int>(points.size()), foot->numPoints());
+        double lowest = INFINITY;
+        for (const auto& p : points) lowest = std::min(lowest, p.position[1]);
+        EXPECT_EQ(lowest, foot->lowestPointHeight(s)) << foot->side();
+        if (foot->force(s)[1] > 0) EXPECT_LT(lowest, 0.0) << foot->side();
+    }
+}
+
+// max_step_flight: until the first step at which both feet are clear of the
+// ground the steps are those of max_step alone (the samples are identical);
+// after it, fewer steps; and the shipped step still meets the bars (the test
+// above runs the model file's settings, which set it).
+TEST(Ros2FlightStep, ChangesNothingWhileAFootIsOnTheGroundAndSavesStepsInFlight) {
+    const RunnerModel& m = sharedModel();
+    const Solution sol = runningSolution();
+    SimulationSettings plain = settingsFor(m, {});
+    plain.maxStepFlight = 0;
+    SimulationSettings flight = plain;
+    flight.maxStepFlight = 3 * plain.maxStep;
+    const StepResult a = StepSimulator(m, plain).simulate(sol);
+    const StepResult b = StepSimulator(m, flight).simulate(sol);
+    ASSERT_TRUE(a.ok()) << a.reason;
+    ASSERT_TRUE(b.ok()) << b.reason;
+    ASSERT_EQ(a.samples.size(), b.samples.size());
+    std::size_t firstAirborne = a.samples.size();
+    for (std::size_t k = 0; k < a.samples.size() && firstAirborne == a.samples.size(); ++k) {
+        bool loaded = false;
+        for (const auto& f : a.samples[k].footForce) loaded = loaded || f[1] > 0;
+        if (!loaded) firstAirborne = k;
+    }
+    ASSERT_LT(firstAirborne, a.samples.size()) << "the step has no flight phase";
+    ASSERT_GT(firstAirborne, a.samples.size() / 2);
+    for (std::size_t k = 0; k < firstAirborne; ++k) {
+        ASSERT_EQ(a.samples[k].q, b.samples[k].q) << "t = " << a.samples[k].t;
+        ASSERT_EQ(a.samples[k].footForce, b.samples[k].footForce) << "t = " << a.samples[k].t;
+    }
+    EXPECT_LT(b.integratorSteps, a.integratorSteps);
+}
+
+namespace {
+
+// RMS over the samples of the GRF (both feet, both components) [BW] and of the
+// joint angles [deg] against a reference with the same sample times.
+void sampleErrors(const RunnerModel& m, const StepResult& r, const StepResult& ref, double& grfBW,
+                  double& angleDeg) {
+    double g = 0, a = 0;
+    int ng = 0, na = 0;
+    const std::size_t n = std::min(r.samples.size(), ref.samples.size());
+    for (std::size_t k = 0; k < n; ++k) {
+        const Sample& x = r.samples[k];
+        const Sample& y = ref.samples[k];
+        EXPECT_NEAR(x.t, y.t, 1e-12);
+        for (std::size_t f = 0; f < x.footForce.size(); ++f)
+            for (int c = 0; c < 2; ++c, ++ng) {
+                const double e = (x.footForce[f][c] - y.footForce[f][c]) / m.bodyWeight();
+                g += e * e;
+            }
+        for (const Coordinate& c : m.coordinates())
+            if (c.isAngle) {
+                const double e = (x.q[c.q] - y.q[c.q]) * 180 / SimTK::Pi;
+                a += e * e;
+                ++na;
+            }
+    }
+    grfBW = std::sqrt(g / std::max(ng, 1));
+    angleDeg = std::sqrt(a / std::max(na, 1));
+}
+
+}  // namespace
+
+// The samples between ros2's steps (linear between its steps) approach the
+// dense output of a tight reference as the steps shrink.
+TEST(Ros2Sampling, SamplesBetweenStepsConvergeToTheReferenceAsMaxStepShrinks) {
+    const RunnerModel& m = sharedModel();
+    StepSimulator probe(m, settingsFor(m, {}));
+    SimTK::State s0;
+    std::string why;
+    ASSERT_EQ(probe.initialState(runningSolution(), s0, why), StepStatus::Ok) << why;
+    const double T = 0.1;  // heel-strike, loading and mid-stance
+    SimulateOptions tight;
+    tight.integrator = "rk_merson";
+    tight.accuracy = 1e-9;
+    const StepResult ref = StepSimulator(m, settingsFor(m, tight)).simulateFrom(s0, T);
+    ASSERT_TRUE(ref.ok()) << ref.reason;
+    double grf[3], angle[3];
+    const double maxStep[3] = {4e-3, 2e-3, 1e-3};
+    for (int i = 0; i < 3; ++i) {
+        SimulateOptions o;
+        o.maxStep = maxStep[i];
+        SimulationSettings set = settingsFor(m, o);
+        set.maxStepFlight = 0;
+        const StepResult r = StepSimulator(m, set).simulateFrom(s0, T);
+        ASSERT_TRUE(r.ok()) << r.reason;
+        ASSERT_EQ(r.samples.size(), ref.samples.size());
+        sampleErrors(m, r, ref, grf[i], angle[i]);
+    }
+    // Measured: GRF 0.052, 0.026, 0.013 BW and angles 0.090, 0.047, 0.037 deg
+    // (first order in stance, where the stiff contact modes reduce the order;
+    // the angles level off where the accuracy, not max_step, sets the steps).
+    const std::string all = "GRF " + std::to_string(grf[0]) + " " + std::to_string(grf[1]) + " " +
+                            std::to_string(grf[2]) + ", angles " + std::to_string(angle[0]) + " " +
+                            std::to_string(angle[1]) + " " + std::to_string(angle[2]);
+    EXPECT_LT(grf[1], 0.75 * grf[0]) << all;
+    EXPECT_LT(grf[2], 0.75 * grf[1]) << all;
+    EXPECT_LT(angle[1], 0.75 * angle[0]) << all;
+    EXPECT_LT(angle[2], angle[1]) << all;
+    EXPECT_LT(grf[2], 0.02) << all;
 }
 
 TEST(CompareStrides, IdenticalIsZeroAndAnOffsetIsItsRms) {
