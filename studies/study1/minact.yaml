@@ -17,6 +17,11 @@ cost:
   - {type: MinAct, weight: 1, scale: initial}
   - {type: Periodicity, weight: 2, scale: initial}
   - {type: PassiveMoments, weight: 0.01, scale: initial}
+  # Steady running: braking and propelling impulses of the horizontal GRF equal
+  # (eps_grf). Without it the first runs decelerated or accelerated within the
+  # step (impulse ratios 5-8; results/first_formulation). Scale 0.05: an
+  # imbalance of 5 % costs as much as the start's criterion.
+  - {type: GrfImpulse, weight: 1, scale: 0.05}
 optimizer: {type: cmaes, sigma0: 0.03}
 budget: {evaluations: 1000000, wall_seconds: 3500}
 seed: 21

@@ -51,7 +51,7 @@ variables:
   stride_duration: [0.4274, 0.5376]                  # 1/(2.10 + 0.24) .. 1/(2.10 - 0.24) s
 cost:
   - {type: MaxSpeed, weight: 1, scale: initial}
-  - {type: GrfImpulse, weight: 0.1}                  # eps_grf
+  - {type: GrfImpulse, weight: 1, scale: 0.05}      # eps_grf: an imbalance of 5 % costs as much as the start's speed term
   - {type: Periodicity, weight: 1, scale: 10000}     # fixed scale (see above)
   - {type: PassiveMoments, weight: 0.01, scale: initial}
 bound_rule: {variable: trunk_velocity.x, threshold: 0.98, sd: 0.6, widen_sd: 1, max_repeats: 3}

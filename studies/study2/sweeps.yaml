@@ -30,7 +30,7 @@ variables:
   stride_duration: [0.4274, 0.5376]
 cost:
   - {type: MaxSpeed, weight: 1, scale: initial}
-  - {type: GrfImpulse, weight: 0.1}
+  - {type: GrfImpulse, weight: 1, scale: 0.05}
   - {type: Periodicity, weight: 1, scale: 10000}     # fixed scale (sprint.yaml says why)
   - {type: PassiveMoments, weight: 0.01, scale: initial}
 bound_rule: {variable: trunk_velocity.x, threshold: 0.98, sd: 0.6, widen_sd: 1, max_repeats: 3}

@@ -22,6 +22,11 @@ cost:
   - {type: MinAct, weight: 1, scale: initial}
   - {type: Periodicity, weight: 2, scale: 1}      # as older.yaml
   - {type: PassiveMoments, weight: 0.01, scale: initial}
+  # Steady running: braking and propelling impulses of the horizontal GRF equal
+  # (eps_grf). Without it the first runs decelerated or accelerated within the
+  # step (impulse ratios 5-8; results/first_formulation). Scale 0.05: an
+  # imbalance of 5 % costs as much as the start's criterion.
+  - {type: GrfImpulse, weight: 1, scale: 0.05}
   - {type: TargetSpeed, weight: 1, scale: 1.0e-4, from_summary: ../study1/results/minact/summary.yaml}
 optimizer: {type: cmaes, sigma0: 0.03}
 budget: {evaluations: 1000000, wall_seconds: 3500}
