@@ -15,7 +15,10 @@ variables:
   stride_duration: [0.60, 0.85]
 cost:
   - {type: MinAct, weight: 1, scale: initial}
-  - {type: Periodicity, weight: 2, scale: initial}
+  # Fixed scale 1 (eps in deg^2 and (deg/s)^2 beyond the tolerances), not
+  # 'initial': the start is periodic to within a hair, and a scale taken from
+  # that hair makes the last 0.1 deg^2 outweigh the criterion.
+  - {type: Periodicity, weight: 2, scale: 1}
   - {type: PassiveMoments, weight: 0.01, scale: initial}
   # Steady running: braking and propelling impulses of the horizontal GRF equal
   # (eps_grf). Without it the first runs decelerated or accelerated within the
