@@ -17,9 +17,12 @@ variables:
 cost:
   - {type: MinAct, weight: 1, scale: initial}
   # Fixed scale 1 (eps in deg^2 and (deg/s)^2 beyond the tolerances), not
-  # 'initial': the start is periodic to within a hair, and a scale taken from
-  # that hair makes the last 0.1 deg^2 outweigh the criterion.
-  - {type: Periodicity, weight: 2, scale: 1}
+  # 'initial': a scale taken from a nearly periodic start makes the last
+  # 0.1 deg^2 outweigh the criterion.
+  # Tolerances 2 deg and 15 deg/s, inside the 3 deg and 20 deg/s the result is
+  # judged by: an optimum sits on the edge of its tolerance, and a margin keeps
+  # it periodic under another integrator or accuracy (stride bench).
+  - {type: Periodicity, weight: 2, scale: 1, angle_tolerance_deg: 2, velocity_tolerance_deg_per_s: 15}
   - {type: PassiveMoments, weight: 0.01, scale: initial}
   # Steady running: braking and propelling impulses of the horizontal GRF equal
   # (eps_grf). Without it the first runs decelerated or accelerated within the

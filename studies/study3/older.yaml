@@ -30,7 +30,10 @@ cost:
   # periodic (eps = 0), so its Periodicity term fell back to scale 1; the same
   # scale here keeps the periodicity bar as hard as for the young run (the aged
   # model from the young solution starts far from periodic).
-  - {type: Periodicity, weight: 2, scale: 1}
+  # Tolerances 2 deg and 15 deg/s, inside the 3 deg and 20 deg/s the result is
+  # judged by: an optimum sits on the edge of its tolerance, and a margin keeps
+  # it periodic under another integrator or accuracy (stride bench).
+  - {type: Periodicity, weight: 2, scale: 1, angle_tolerance_deg: 2, velocity_tolerance_deg_per_s: 15}
   - {type: PassiveMoments, weight: 0.01, scale: initial}
   # Steady running: braking and propelling impulses of the horizontal GRF equal
   # (eps_grf). Without it the first runs decelerated or accelerated within the

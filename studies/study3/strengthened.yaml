@@ -20,7 +20,7 @@ variables:
   stride_duration: [0.60, 0.85]
 cost:
   - {type: MinAct, weight: 1, scale: initial}
-  - {type: Periodicity, weight: 2, scale: 1}      # as older.yaml
+  - {type: Periodicity, weight: 2, scale: 1, angle_tolerance_deg: 2, velocity_tolerance_deg_per_s: 15}  # as older.yaml
   - {type: PassiveMoments, weight: 0.01, scale: initial}
   # Steady running: braking and propelling impulses of the horizontal GRF equal
   # (eps_grf). Without it the first runs decelerated or accelerated within the
