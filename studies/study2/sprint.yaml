@@ -23,9 +23,11 @@
 #
 # Scales: "initial" is each term's value at the start solution as it is
 # (before clamping into the bounds). The running start is periodic
-# (eps_theta = eps_omega = 0), so Periodicity gets a fixed scale instead:
-# 1e4 deg^2 (the start clamped into the sprint bounds has ~1e5, measured with
-# --budget 38), so that the penalty leads until the step is nearly periodic.
+# (eps_theta = eps_omega = 0), so Periodicity gets a fixed scale instead: 1,
+# weight 2, as study 1's runs, optimized to 2 deg / 15 deg/s so that the result
+# keeps a margin inside the 3 deg / 20 deg/s check. The first sprint
+# (results/first_formulation/sprint) had scale 1e4 and weight 1: the speed term
+# won, 5.66 m/s with the right shank 80 deg off periodic.
 #
 # Start: study 1's tracking stage 3 for now (a periodic running solution); the
 # lead may switch it to study 1's MinAct result. Its stride duration (0.72 s)
@@ -52,7 +54,7 @@ variables:
 cost:
   - {type: MaxSpeed, weight: 1, scale: initial}
   - {type: GrfImpulse, weight: 1, scale: 0.05}      # eps_grf: an imbalance of 5 % costs as much as the start's speed term
-  - {type: Periodicity, weight: 1, scale: 10000}     # fixed scale (see above)
+  - {type: Periodicity, weight: 2, scale: 1, angle_tolerance_deg: 2, velocity_tolerance_deg_per_s: 15}   # as study 1 (sprint.yaml says why)
   - {type: PassiveMoments, weight: 0.01, scale: initial}
 bound_rule: {variable: trunk_velocity.x, threshold: 0.98, sd: 0.6, widen_sd: 1, max_repeats: 3}
 optimizer: {type: cmaes, sigma0: 0.05}

@@ -31,7 +31,7 @@ variables:
 cost:
   - {type: MaxSpeed, weight: 1, scale: initial}
   - {type: GrfImpulse, weight: 1, scale: 0.05}
-  - {type: Periodicity, weight: 1, scale: 10000}     # fixed scale (sprint.yaml says why)
+  - {type: Periodicity, weight: 2, scale: 1, angle_tolerance_deg: 2, velocity_tolerance_deg_per_s: 15}   # as study 1 (sprint.yaml says why)
   - {type: PassiveMoments, weight: 0.01, scale: initial}
 bound_rule: {variable: trunk_velocity.x, threshold: 0.98, sd: 0.6, widen_sd: 1, max_repeats: 3}
 optimizer: {type: cmaes, sigma0: 0.03}
