@@ -1,5 +1,6 @@
 #include "optimize/mpi_evaluator.h"
 
+#include <algorithm>
 #include <time.h>
 #include <unistd.h>
 
@@ -344,6 +345,10 @@ MpiBatchEvaluator::MpiBatchEvaluator(MPI_Comm comm, std::size_t part, const Expe
     Backoff backoff;
     Message m;
     const auto start = Clock::now();
+    // Starting loads the files and builds a System per thread, which under a
+    // sanitizer or a loaded machine takes far longer than one candidate: the
+    // candidate timeout alone would call a slow start a hang.
+    const double startTimeout = std::max(timeoutSeconds_, 120.0);
     while (answered < size_) {
         if (receiveIfAny(comm_, MPI_ANY_SOURCE, m)) {
             if (m.tag != kReady) throw std::logic_error("MPI: unexpected message while starting a part");
@@ -355,11 +360,11 @@ MpiBatchEvaluator::MpiBatchEvaluator(MPI_Comm comm, std::size_t part, const Expe
             backoff.reset();
             continue;
         }
-        if (std::chrono::duration<double>(Clock::now() - start).count() > timeoutSeconds_) {
+        if (std::chrono::duration<double>(Clock::now() - start).count() > startTimeout) {
             failed_ = true;
             throw std::runtime_error("MPI: " + std::to_string(size_ - answered) +
                                      " rank(s) did not start the optimization within " +
-                                     std::to_string(static_cast<long>(timeoutSeconds_)) + " s");
+                                     std::to_string(static_cast<long>(startTimeout)) + " s");
         }
         std::this_thread::sleep_for(backoff.next());
     }
