@@ -27,7 +27,7 @@ const std::vector<std::string> kAngleNames = {"trunk", "hip_r", "knee_r", "ankle
 
 DesignVariables DesignVariables::parse(const Config& b, const Solution& start,
                                        const std::vector<std::string>& groups) {
-    b.allowOnly({"excitations", "initial_angles", "initial_speeds", "trunk_velocity", "arm_swing",
+    b.allowOnly({"excitations", "excitation_gains", "excitation_offsets", "initial_angles", "initial_speeds", "trunk_velocity", "arm_swing",
                  "mtp_stiffness", "stride_duration"});
     DesignVariables dv;
     auto add = [&](std::string name, double lo, double hi, std::function<double&(Solution&)> ref) {
@@ -61,6 +61,50 @@ DesignVariables DesignVariables::parse(const Config& b, const Solution& start,
                     add("excitation." + g + "." + std::to_string(k), lo, hi,
                         [g, k](Solution& s) -> double& { return s.excitations[g][k]; });
     }
+    // One gain (multiplier) or offset (added) per muscle on the start's whole
+    // excitation pattern: a few variables that move a muscle's level, e.g. to
+    // lower co-activation, which the 20 free nodes move only together.
+    // Not with `excitations` for the same muscle: the two would set one node.
+    auto patternChange = [&](const std::string& key, const std::string& prefix, double neutral,
+                             bool gain) {
+        if (!b.has(key)) return;
+        const Config c = b[key];
+        double lo, hi;
+        if (c.isMap()) {
+            c.allowOnly({"bounds", "muscles"});
+            if (!c.has("bounds")) c.fail("needs 'bounds: [lo, hi]'");
+            bounds(c["bounds"], neutral, lo, hi);
+        } else {
+            bounds(c, neutral, lo, hi);
+        }
+        std::vector<std::string> which = groups;
+        if (c.isMap() && c.has("muscles")) {
+            which.clear();
+            const Config m = c["muscles"];
+            for (std::size_t i = 0; i < m.size(); ++i) {
+                const std::string g = m.at(i).asString();
+                if (std::find(groups.begin(), groups.end(), g) == groups.end())
+                    m.at(i).fail("the model has no muscle '" + g + "'");
+                which.push_back(g);
+            }
+        }
+        for (const auto& g : which) {
+            if (dv.indexOf("excitation." + g + ".0") >= 0)
+                c.fail("muscle '" + g + "' has free excitation nodes ('excitations'); a " + key +
+                       " entry would set the same nodes");
+            DesignVariable v;
+            v.name = prefix + g;
+            v.lower = lo;
+            v.upper = hi;
+            v.neutral = neutral;
+            v.apply = [g, gain](Solution& s, double value) {
+                for (double& e : s.excitations[g]) e = gain ? e * value : e + value;
+            };
+            dv.vars_.push_back(std::move(v));
+        }
+    };
+    patternChange("excitation_gains", "excitation_gain.", 1.0, true);
+    patternChange("excitation_offsets", "excitation_offset.", 0.0, false);
     auto angleLike = [&](const std::string& key, const std::string& prefix,
                          std::map<std::string, double> Solution::*member) {
         if (!b.has(key)) return;
@@ -133,11 +177,22 @@ void DesignVariables::setBounds(std::size_t i, double lower, double upper) {
 
 Solution DesignVariables::decode(const std::vector<double>& x, const Solution& base) const {
     Solution s = base;
-    for (std::size_t i = 0; i < vars_.size(); ++i) {
+    auto value = [&](std::size_t i) {
         const auto& v = vars_[i];
-        const double xi = std::min(1.0, std::max(0.0, x[i]));
-        v.ref(s) = v.lower + xi * (v.upper - v.lower);
-    }
+        return v.lower + std::min(1.0, std::max(0.0, x[i])) * (v.upper - v.lower);
+    };
+    bool changed = false;
+    for (std::size_t i = 0; i < vars_.size(); ++i)
+        if (vars_[i].ref) vars_[i].ref(s) = value(i);
+    // Gains before offsets (parse() lists them so), then one clamp.
+    for (std::size_t i = 0; i < vars_.size(); ++i)
+        if (vars_[i].apply) {
+            vars_[i].apply(s, value(i));
+            changed = true;
+        }
+    if (changed)
+        for (auto& [g, nodes] : s.excitations)
+            for (double& e : nodes) e = std::min(1.0, std::max(0.0, e));
     return s;
 }
 
@@ -146,7 +201,8 @@ std::vector<double> DesignVariables::encode(const Solution& s0) const {
     std::vector<double> x(vars_.size());
     for (std::size_t i = 0; i < vars_.size(); ++i) {
         const auto& v = vars_[i];
-        const double xi = (v.ref(s) - v.lower) / (v.upper - v.lower);
+        const double value = v.ref ? v.ref(s) : v.neutral;
+        const double xi = (value - v.lower) / (v.upper - v.lower);
         x[i] = std::min(1.0, std::max(0.0, xi));
     }
     return x;

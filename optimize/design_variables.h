@@ -13,7 +13,12 @@ namespace stride {
 struct DesignVariable {
     std::string name;   // e.g. "excitation.VAS.3", "initial_speed.knee_r", "stride_duration"
     double lower = 0, upper = 1;
-    std::function<double&(Solution&)> ref;  // the solution entry it sets
+    std::function<double&(Solution&)> ref;  // the solution entry it sets, or
+    // a change of the base solution's entries (the per-muscle excitation gains
+    // and offsets), applied after every `ref` variable; `neutral` is the value
+    // that leaves the base unchanged (what encode() returns for it).
+    std::function<void(Solution&, double)> apply;
+    double neutral = 0;
 };
 
 class DesignVariables {
@@ -31,7 +36,8 @@ public:
     void setBounds(std::size_t i, double lower, double upper);
     const std::vector<DesignVariable>& variables() const { return vars_; }
 
-    // x in [0,1]^n -> a copy of `base` with every variable set.
+    // x in [0,1]^n -> a copy of `base` with every variable set. Gains and
+    // offsets act on base's excitation pattern: e = clamp(gain e_base + offset, 0, 1).
     Solution decode(const std::vector<double>& x, const Solution& base) const;
     // The start solution's values, scaled (clamped into [0, 1]).
     std::vector<double> encode(const Solution& s) const;

@@ -309,6 +309,12 @@ TEST(CostTerms, PassiveMomentsAndGrfImpulseReadTheirPenalties) {
     c.measures.grfImpulseImbalance = 0.2;
     EXPECT_DOUBLE_EQ(term("{type: PassiveMoments}")->value(c.ctx()), 12.5);
     EXPECT_DOUBLE_EQ(term("{type: GrfImpulse}")->value(c.ctx()), 0.2);
+    // With a tolerance only the excess counts, and an imbalance inside it is free.
+    EXPECT_NEAR(term("{type: GrfImpulse, tolerance: 0.05}")->value(c.ctx()), 0.15, 1e-15);
+    EXPECT_DOUBLE_EQ(term("{type: GrfImpulse, tolerance: 0.25}")->value(c.ctx()), 0.0);
+    EXPECT_THROW(term("{type: GrfImpulse, tolerance: -0.1}"), InputError);
+    c.measures.grfImpulseImbalance = std::nan("");
+    EXPECT_TRUE(std::isnan(term("{type: GrfImpulse, tolerance: 0.05}")->value(c.ctx())));
     // Through computeMeasures on the known step.
     KnownStep k;
     c.measures = k.measures();
@@ -432,6 +438,42 @@ TEST(DesignVariables, AValueMapsLinearlyBetweenItsBounds) {
     const auto x = dv.encode(out);
     for (std::size_t i = 0; i < dv.size(); ++i)
         if (dv.variables()[i].name == "initial_speed.hip_r") EXPECT_DOUBLE_EQ(x[i], 0.0);
+}
+
+// A gain g and an offset c of a muscle act on the start's whole pattern:
+// e_k = clamp(g e0_k + c, 0, 1) at every node; the start encodes to g = 1,
+// c = 0, which decode maps back to the start's pattern exactly.
+TEST(DesignVariables, GainsAndOffsetsScaleAndShiftAMusclesWholePattern) {
+    const Solution start = Solution::loadFile(fixtureSolutionPath());
+    const DesignVariables dv = parseVariables(
+        start,
+        "variables:\n  excitation_gains: [0, 2]\n"
+        "  excitation_offsets: {bounds: [-0.5, 0.5], muscles: [VAS]}\n  mtp_stiffness: [0, 300]\n");
+    ASSERT_EQ(dv.size(), 9u + 1 + 1);
+    const std::vector<double> x0 = dv.encode(start);
+    const Solution same = dv.decode(x0, start);
+    EXPECT_EQ(same.excitations, start.excitations);
+    std::vector<double> x = x0;
+    const long gVas = dv.indexOf("excitation_gain.VAS"), cVas = dv.indexOf("excitation_offset.VAS");
+    const long gTa = dv.indexOf("excitation_gain.TA");
+    ASSERT_GE(gVas, 0);
+    ASSERT_GE(cVas, 0);
+    ASSERT_GE(gTa, 0);
+    EXPECT_EQ(dv.indexOf("excitation_offset.TA"), -1);  // offsets only for VAS
+    x[gVas] = 0.25;  // g = 0.5
+    x[cVas] = 0.6;   // c = +0.1
+    x[gTa] = 1.0;    // g = 2: large nodes clamp at 1
+    const Solution s = dv.decode(x, start);
+    for (int k = 0; k < 20; ++k) {
+        EXPECT_NEAR(s.excitations.at("VAS")[k], std::min(1.0, 0.5 * start.excitations.at("VAS")[k] + 0.1),
+                    1e-15) << k;
+        EXPECT_NEAR(s.excitations.at("TA")[k], std::min(1.0, 2 * start.excitations.at("TA")[k]), 1e-15) << k;
+        EXPECT_EQ(s.excitations.at("SOL")[k], start.excitations.at("SOL")[k]) << k;
+    }
+    // Free nodes and a gain for the same muscle would set the same values.
+    EXPECT_THROW(parseVariables(start, "variables:\n  excitations: true\n  excitation_gains: [0, 2]\n"),
+                 InputError);
+    EXPECT_THROW(parseVariables(start, "variables:\n  excitation_offsets: {muscles: [VAS]}\n"), InputError);
 }
 
 TEST(DesignVariables, BadBoundsAreInputErrorsAtTheirKey) {

@@ -1,5 +1,5 @@
 # stride solution: controls and initial state of one step (re-run with `stride simulate`)
-model: ../../../../models/runner2d.yaml
+model: ../../../../../models/runner2d.yaml
 stride_duration: 0.7357667379034234  # [s]
 arm_swing: {amplitude_bw: 0.24817526479547206, phase: 3.7000169907444667}
 mtp_stiffness: 166.25893605848049  # [N m/rad]

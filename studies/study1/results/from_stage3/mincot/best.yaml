@@ -1,5 +1,5 @@
 # stride solution: controls and initial state of one step (re-run with `stride simulate`)
-model: ../../../../models/runner2d.yaml
+model: ../../../../../models/runner2d.yaml
 stride_duration: 0.74170205438184911  # [s]
 arm_swing: {amplitude_bw: 0.24584032625727031, phase: 3.896949454718079}
 mtp_stiffness: 224.12914801202672  # [N m/rad]

@@ -1,5 +1,5 @@
 # stride solution: controls and initial state of one step (re-run with `stride simulate`)
-model: ../../../../models/runner2d.yaml
+model: ../../../../../models/runner2d.yaml
 stride_duration: 0.72822317565054517  # [s]
 arm_swing: {amplitude_bw: 0.20497816297992266, phase: 3.6664159913177974}
 mtp_stiffness: 231.24946408598069  # [N m/rad]

@@ -1,0 +1,56 @@
+// The committed study results are reproducible: `stride simulate DIR/best.yaml`
+// gives today what DIR/summary.yaml says, for every result folder under
+// studies/ (the READMEs' tables are built from those summaries). A change of
+// the model, an element or the integrator default that moves any committed
+// result fails here, and the results must then be re-simulated
+// (studies/resimulate_result.sh) or re-optimized.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "common/config.h"
+#include "simulate/run.h"
+#include "simulate/solution.h"
+
+namespace fs = std::filesystem;
+using namespace stride;
+
+namespace {
+std::vector<fs::path> resultFolders() {
+    std::vector<fs::path> dirs;
+    for (const auto& e : fs::recursive_directory_iterator(fs::path(STRIDE_SOURCE_DIR) / "studies"))
+        if (e.is_regular_file() && e.path().filename() == "best.yaml" &&
+            fs::exists(e.path().parent_path() / "summary.yaml"))
+            dirs.push_back(e.path().parent_path());
+    std::sort(dirs.begin(), dirs.end());
+    return dirs;
+}
+
+// Relative agreement: the summaries print 10 significant digits, and a
+// re-simulation with the same settings repeats the same arithmetic.
+void expectSame(double committed, double now, const std::string& what, const fs::path& dir) {
+    EXPECT_NEAR(now, committed, 1e-6 * std::max(1.0, std::fabs(committed)))
+        << what << " of " << dir.string() << " differs from its summary.yaml";
+}
+}  // namespace
+
+TEST(CommittedResults, EveryResultReSimulatesToItsSummary) {
+    const auto dirs = resultFolders();
+    ASSERT_GE(dirs.size(), 10u) << "the study results are missing";
+    for (const auto& dir : dirs) {
+        SCOPED_TRACE(dir.string());
+        const Config summary = Config::loadFile((dir / "summary.yaml").string());
+        SimulationRun run = simulateSolution(Solution::loadFile((dir / "best.yaml").string()), SimulateOptions{});
+        ASSERT_EQ(run.measures.status, summary["status"].asString());
+        const Measures& m = run.measures;
+        expectSame(summary.number("speed_m_per_s"), m.speed, "speed", dir);
+        expectSame(summary.number("stride_length_m"), m.strideLength, "stride length", dir);
+        expectSame(summary.number("cot_j_per_m_kg"), m.costOfTransport, "CoT", dir);
+        expectSame(summary.number("peak_vgrf_bw"), m.peakVgrfBW, "peak vertical GRF", dir);
+        expectSame(summary.number("knee_flexion_swing_max_deg"), m.kneeFlexionSwingMaxDeg, "knee flexion", dir);
+        EXPECT_EQ(m.periodicity.result.ok, summary["periodicity"]["ok"].asBool()) << "periodicity of " << dir.string();
+    }
+}
