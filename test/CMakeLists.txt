@@ -34,7 +34,7 @@ stride_test(test_custom_element SOURCES test_custom_element.cpp LIBS stride_mode
 
 # --- simulate ---
 stride_test(test_simulate SOURCES test_simulate.cpp LIBS stride_simulate)
-stride_test(test_committed_results SOURCES test_committed_results.cpp LIBS stride_simulate)
+stride_test(test_committed_results SOURCES test_committed_results.cpp LIBS stride_optimize)
 stride_test(test_ros2 SOURCES test_ros2.cpp LIBS stride_simulate stride_muscle_physics stride_contact_physics)
 
 # --- optimize ---

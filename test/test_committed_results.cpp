@@ -3,7 +3,9 @@
 // studies/ (the READMEs' tables are built from those summaries). A change of
 // the model, an element or the integrator default that moves any committed
 // result fails here, and the results must then be re-simulated
-// (studies/resimulate_result.sh) or re-optimized.
+// (studies/resimulate_result.sh) or re-optimized. A superseded run's folder
+// keeps the experiment that made it (experiment.yaml), which must still load
+// from there: its start and reference paths resolve from that folder.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,6 +14,7 @@
 #include <vector>
 
 #include "common/config.h"
+#include "optimize/experiment.h"
 #include "simulate/run.h"
 #include "simulate/solution.h"
 
@@ -53,4 +56,14 @@ TEST(CommittedResults, EveryResultReSimulatesToItsSummary) {
         expectSame(summary.number("knee_flexion_swing_max_deg"), m.kneeFlexionSwingMaxDeg, "knee flexion", dir);
         EXPECT_EQ(m.periodicity.result.ok, summary["periodicity"]["ok"].asBool()) << "periodicity of " << dir.string();
     }
+}
+
+TEST(CommittedResults, EveryKeptExperimentFileLoadsFromItsFolder) {
+    int found = 0;
+    for (const auto& e : fs::recursive_directory_iterator(fs::path(STRIDE_SOURCE_DIR) / "studies")) {
+        if (!e.is_regular_file() || e.path().filename() != "experiment.yaml") continue;
+        ++found;
+        EXPECT_NO_THROW(Experiment::loadFile(e.path().string())) << e.path().string();
+    }
+    EXPECT_GE(found, 5) << "the superseded runs' experiment files are missing";
 }

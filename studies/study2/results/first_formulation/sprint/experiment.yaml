@@ -32,7 +32,7 @@
 # and speed (3.1 m/s) lie outside the sprint bounds, so the first candidate is
 # the start clamped into them.
 name: sprint
-start: ../study1/results/tracking_stage3/best.yaml
+start: ../../../../study1/results/tracking_stage3/best.yaml   # as run from studies/study2: ../study1/results/tracking_stage3/best.yaml
 model_changes:
   - {path: muscle_defaults.energetics.aerobic_scale, value: 1.0}   # anaerobic: S = 1.0
 variables:

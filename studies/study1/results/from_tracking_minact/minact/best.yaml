@@ -1,5 +1,5 @@
 # stride solution: controls and initial state of one step (re-run with `stride simulate`)
-model: ../../../../models/runner2d.yaml
+model: ../../../../../models/runner2d.yaml
 stride_duration: 0.69763686336627695  # [s]
 arm_swing: {amplitude_bw: 0.24534485386029325, phase: 3.4415004731680585}
 mtp_stiffness: 282.68543308462392  # [N m/rad]

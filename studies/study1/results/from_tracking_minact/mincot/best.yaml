@@ -1,5 +1,5 @@
 # stride solution: controls and initial state of one step (re-run with `stride simulate`)
-model: ../../../../models/runner2d.yaml
+model: ../../../../../models/runner2d.yaml
 stride_duration: 0.71617228131449673  # [s]
 arm_swing: {amplitude_bw: 0.2431591779372928, phase: 3.6892691895331819}
 mtp_stiffness: 278.09080080499893  # [N m/rad]

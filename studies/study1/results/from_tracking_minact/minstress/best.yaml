@@ -1,5 +1,5 @@
 # stride solution: controls and initial state of one step (re-run with `stride simulate`)
-model: ../../../../models/runner2d.yaml
+model: ../../../../../models/runner2d.yaml
 stride_duration: 0.71299303776316769  # [s]
 arm_swing: {amplitude_bw: 0.23941210180660635, phase: 3.5711631376577726}
 mtp_stiffness: 257.30644867833905  # [N m/rad]

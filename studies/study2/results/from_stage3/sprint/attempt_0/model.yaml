@@ -173,6 +173,7 @@ simulation:
   accuracy: 0.1
   max_step: 0.002
   max_step_flight: 0.006
+  smooth_jacobian_steps: 1
   max_steps: 200000
   max_cpu_seconds: 20.0
   fall:
