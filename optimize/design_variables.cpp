@@ -21,14 +21,28 @@ void bounds(const Config& c, double start, double& lo, double& hi) {
     if (!(lo < hi)) c.fail("the lower bound must be below the upper bound");
 }
 
+// The muscle groups named by a block's `muscles: [...]`, or all of them.
+std::vector<std::string> muscles(const Config& block, const std::vector<std::string>& groups) {
+    if (!block.has("muscles")) return groups;
+    std::vector<std::string> which;
+    const Config m = block["muscles"];
+    for (std::size_t i = 0; i < m.size(); ++i) {
+        const std::string g = m.at(i).asString();
+        if (std::find(groups.begin(), groups.end(), g) == groups.end())
+            m.at(i).fail("the model has no muscle '" + g + "'");
+        which.push_back(g);
+    }
+    return which;
+}
+
 const std::vector<std::string> kAngleNames = {"trunk", "hip_r", "knee_r", "ankle_r",
                                               "hip_l", "knee_l", "ankle_l", "mtp_r", "mtp_l"};
 }  // namespace
 
 DesignVariables DesignVariables::parse(const Config& b, const Solution& start,
                                        const std::vector<std::string>& groups) {
-    b.allowOnly({"excitations", "excitation_gains", "excitation_offsets", "initial_angles", "initial_speeds", "trunk_velocity", "arm_swing",
-                 "mtp_stiffness", "stride_duration"});
+    b.allowOnly({"excitations", "excitation_gains", "excitation_offsets", "initial_angles", "initial_speeds",
+                 "trunk_velocity", "arm_swing", "mtp_stiffness", "stride_duration"});
     DesignVariables dv;
     auto add = [&](std::string name, double lo, double hi, std::function<double&(Solution&)> ref) {
         dv.vars_.push_back({std::move(name), lo, hi, std::move(ref)});
@@ -44,17 +58,7 @@ DesignVariables DesignVariables::parse(const Config& b, const Solution& start,
             if (e.has("bounds")) bounds(e["bounds"], 0, lo, hi);
             if (lo < 0 || hi > 1) e["bounds"].fail("excitation bounds must lie within [0, 1]");
         }
-        std::vector<std::string> which = groups;
-        if (!e.isScalar() && e.has("muscles")) {
-            which.clear();
-            const Config m = e["muscles"];
-            for (std::size_t i = 0; i < m.size(); ++i) {
-                const std::string g = m.at(i).asString();
-                if (std::find(groups.begin(), groups.end(), g) == groups.end())
-                    m.at(i).fail("the model has no muscle '" + g + "'");
-                which.push_back(g);
-            }
-        }
+        const std::vector<std::string> which = e.isScalar() ? groups : muscles(e, groups);
         if (on)
             for (const auto& g : which)
                 for (int k = 0; k < ControlValues::kNodes; ++k)
@@ -77,18 +81,7 @@ DesignVariables DesignVariables::parse(const Config& b, const Solution& start,
         } else {
             bounds(c, neutral, lo, hi);
         }
-        std::vector<std::string> which = groups;
-        if (c.isMap() && c.has("muscles")) {
-            which.clear();
-            const Config m = c["muscles"];
-            for (std::size_t i = 0; i < m.size(); ++i) {
-                const std::string g = m.at(i).asString();
-                if (std::find(groups.begin(), groups.end(), g) == groups.end())
-                    m.at(i).fail("the model has no muscle '" + g + "'");
-                which.push_back(g);
-            }
-        }
-        for (const auto& g : which) {
+        for (const auto& g : c.isMap() ? muscles(c, groups) : groups) {
             if (dv.indexOf("excitation." + g + ".0") >= 0)
                 c.fail("muscle '" + g + "' has free excitation nodes ('excitations'); a " + key +
                        " entry would set the same nodes");

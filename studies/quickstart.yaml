@@ -1,11 +1,11 @@
 # The quickstart (the README's first command): a MinAct optimization of running
-# from the shipped tracking solution (study1/results/tracking_minact/best.yaml:
-# tracking + MinAct, periodic and steady), with the periodicity, passive-moment
+# from the shipped tracking solution (study1/results/tracking_lowact/best.yaml:
+# tracking + MinAct with the co-activation lowered, periodic and steady), with the periodicity, passive-moment
 # and impulse penalties and Miller's 191 decision variables (study 1's
 # minact.yaml). Budget: 8 minutes of wall time on 2 cores (about 30,000
 # evaluations with the ros2 integrator on an idle machine).
 name: quickstart-minact
-start: study1/results/tracking_minact/best.yaml
+start: study1/results/tracking_lowact/best.yaml
 reference: ../data/reference/running_3.5ms_4subjects_mean_sd.csv
 variables:
   excitations: true
@@ -26,8 +26,9 @@ cost:
   # Steady running: braking and propelling impulses of the horizontal GRF equal
   # (eps_grf). Without it the first runs decelerated or accelerated within the
   # step (impulse ratios 5-8; results/first_formulation). Scale 0.05: an
-  # imbalance of 5 % costs as much as the start's criterion.
-  - {type: GrfImpulse, weight: 1, scale: 0.05}
+  # imbalance of 5 % costs as much as the start's criterion; up to 3 % is free
+  # (a band, not an equality: study1/mincot.yaml).
+  - {type: GrfImpulse, weight: 1, scale: 0.05, tolerance: 0.03}
 optimizer: {type: cmaes, sigma0: 0.01}
 budget: {evaluations: 100000, wall_seconds: 480}
 seed: 11

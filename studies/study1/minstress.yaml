@@ -1,7 +1,7 @@
 # Study 1, performance-based run: MinStress from the tracking solution with its
-# co-activation lowered (results/tracking_minact/best.yaml, Miller's tracking +
-# MinAct variant, from stage 4: periodic and steady under today's integrator),
-# nothing tracked. Miller's 191 decision variables (optimization.md): the 180
+# co-activation lowered (results/tracking_lowact/best.yaml: Miller's tracking +
+# MinAct variant, from stage 4, then per-muscle pattern gains and offsets;
+# periodic and steady under today's integrator), nothing tracked. Miller's 191 decision variables (optimization.md): the 180
 # excitation nodes, 7 initial angular speeds, arm swing (2), MTP stiffness and
 # the stride duration; the initial angles and the trunk's initial velocity stay
 # at the start's. (With the trunk velocity free, the first runs from stage 4
@@ -9,7 +9,7 @@
 # Penalties: periodicity, passive moments, horizontal impulse balance.
 # Budget: at most 1 hour of wall time on 2 cores.
 name: minstress
-start: results/tracking_minact/best.yaml
+start: results/tracking_lowact/best.yaml
 reference: ../../data/reference/running_3.5ms_4subjects_mean_sd.csv   # for the report only
 variables:
   excitations: true
@@ -30,8 +30,13 @@ cost:
   # Steady running: braking and propelling impulses of the horizontal GRF equal
   # (eps_grf). Without it the first runs decelerated or accelerated within the
   # step (impulse ratios 5-8; results/first_formulation). Scale 0.05: an
-  # imbalance of 5 % costs as much as the start's criterion.
-  - {type: GrfImpulse, weight: 1, scale: 0.05}
+  # imbalance of 5 % costs as much as the start's criterion. Tolerance 0.03:
+  # up to a 3 % imbalance is free (under 0.01 m/s of speed change per step).
+  # Held at exactly 0 (the runs in results/from_tracking_minact), the penalty is
+  # an equality that confines CMA-ES to a surface: its step size fell from 0.01
+  # to 0.0007 and the criterion by 1-7 % in an hour. With the band, the same
+  # MinCoT problem fell 9 % in its first 10 min on a third of the machine.
+  - {type: GrfImpulse, weight: 1, scale: 0.05, tolerance: 0.03}
 # sigma0 0.01, not 0.03: from a periodic, steady start, samples at 0.03 break
 # periodicity and balance (first batch's best penalty ~100x the criterion), and
 # the runs from stage 4 spent their first 15 min restoring them.

@@ -29,12 +29,15 @@
 # (results/first_formulation/sprint) had scale 1e4 and weight 1: the speed term
 # won, 5.66 m/s with the right shank 80 deg off periodic.
 #
-# Start: study 1's tracking stage 3 for now (a periodic running solution); the
-# lead may switch it to study 1's MinAct result. Its stride duration (0.72 s)
-# and speed (3.1 m/s) lie outside the sprint bounds, so the first candidate is
-# the start clamped into them.
+# Start: study 1's MinAct result (periodic, steady, co-activation lowered;
+# ../study1/results/minact). The run from tracking stage 3 (co-contracted: every
+# excitation near 0.5; results/from_stage3/sprint) reached only 5.49 m/s in
+# 71 min, braking 1.86 times its propulsion (eps_grf 0.86) from an initial
+# 5.8 m/s: antagonists working against each other cost the speed. Its stride
+# duration (0.72 s) and speed (3.0 m/s) lie outside the sprint bounds, so the
+# first candidate is the start clamped into them.
 name: sprint
-start: ../study1/results/tracking_stage3/best.yaml
+start: ../study1/results/minact/best.yaml
 model_changes:
   - {path: muscle_defaults.energetics.aerobic_scale, value: 1.0}   # anaerobic: S = 1.0
 variables:
@@ -53,7 +56,9 @@ variables:
   stride_duration: [0.4274, 0.5376]                  # 1/(2.10 + 0.24) .. 1/(2.10 - 0.24) s
 cost:
   - {type: MaxSpeed, weight: 1, scale: initial}
-  - {type: GrfImpulse, weight: 1, scale: 0.05}      # eps_grf: an imbalance of 5 % costs as much as the start's speed term
+  # eps_grf: an imbalance of 5 % costs as much as the start's speed term; up
+  # to 3 % is free, as in study 1 (a band, not an equality: ../study1/mincot.yaml).
+  - {type: GrfImpulse, weight: 1, scale: 0.05, tolerance: 0.03}
   - {type: Periodicity, weight: 2, scale: 1, angle_tolerance_deg: 2, velocity_tolerance_deg_per_s: 15}   # as study 1 (sprint.yaml says why)
   - {type: PassiveMoments, weight: 0.01, scale: initial}
 bound_rule: {variable: trunk_velocity.x, threshold: 0.98, sd: 0.6, widen_sd: 1, max_repeats: 3}

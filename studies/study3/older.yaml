@@ -38,8 +38,9 @@ cost:
   # Steady running: braking and propelling impulses of the horizontal GRF equal
   # (eps_grf). Without it the first runs decelerated or accelerated within the
   # step (impulse ratios 5-8; results/first_formulation). Scale 0.05: an
-  # imbalance of 5 % costs as much as the start's criterion.
-  - {type: GrfImpulse, weight: 1, scale: 0.05}
+  # imbalance of 5 % costs as much as the start's criterion. Tolerance 0.03,
+  # as study 1 (../study1/mincot.yaml): a band, not an equality.
+  - {type: GrfImpulse, weight: 1, scale: 0.05, tolerance: 0.03}
   # eps_speed = (v - v_young)^2 with v_young the young run's speed_m_per_s. A
   # fixed scale (the young speed may be met at the start, so "initial" could
   # divide by ~0): a 0.01 m/s error costs as much as the initial MinAct term,

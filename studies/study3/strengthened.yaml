@@ -25,8 +25,9 @@ cost:
   # Steady running: braking and propelling impulses of the horizontal GRF equal
   # (eps_grf). Without it the first runs decelerated or accelerated within the
   # step (impulse ratios 5-8; results/first_formulation). Scale 0.05: an
-  # imbalance of 5 % costs as much as the start's criterion.
-  - {type: GrfImpulse, weight: 1, scale: 0.05}
+  # imbalance of 5 % costs as much as the start's criterion. Tolerance 0.03,
+  # as study 1 (../study1/mincot.yaml): a band, not an equality.
+  - {type: GrfImpulse, weight: 1, scale: 0.05, tolerance: 0.03}
   - {type: TargetSpeed, weight: 1, scale: 1.0e-4, from_summary: ../study1/results/minact/summary.yaml}
 optimizer: {type: cmaes, sigma0: 0.03}
 budget: {evaluations: 1000000, wall_seconds: 3500}

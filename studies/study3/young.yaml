@@ -1,13 +1,14 @@
 # Study 3 (virtual aging), young: MinAct running on the default model, the
 # same problem as study 1's MinAct run (../study1/minact.yaml): from study 1's
-# tracking solution (its tracking + MinAct variant), nothing tracked, Miller's
-# 191 decision variables, with the periodicity, passive-moment and impulse
+# tracking solution (its tracking + MinAct variant, then per-muscle pattern
+# gains: results/tracking_lowact), nothing tracked, Miller's 191 decision
+# variables, with the periodicity, passive-moment and impulse
 # penalties. Its result may be study 1's: ../study1/results/minact/ is copied
 # to results/young/ rather than optimized twice (README.md, "Runs"). Budget: at
 # most 1 hour on 2 cores.
 name: young
 model: ../../models/runner2d.yaml
-start: ../study1/results/tracking_minact/best.yaml
+start: ../study1/results/tracking_lowact/best.yaml
 reference: ../../data/reference/running_3.5ms_4subjects_mean_sd.csv   # for the report only
 variables:
   excitations: true
@@ -28,8 +29,9 @@ cost:
   # Steady running: braking and propelling impulses of the horizontal GRF equal
   # (eps_grf). Without it the first runs decelerated or accelerated within the
   # step (impulse ratios 5-8; results/first_formulation). Scale 0.05: an
-  # imbalance of 5 % costs as much as the start's criterion.
-  - {type: GrfImpulse, weight: 1, scale: 0.05}
+  # imbalance of 5 % costs as much as the start's criterion. Tolerance 0.03,
+  # as study 1 (../study1/mincot.yaml): a band, not an equality.
+  - {type: GrfImpulse, weight: 1, scale: 0.05, tolerance: 0.03}
 # sigma0 0.01, not 0.03: from a periodic, steady start, samples at 0.03 break
 # periodicity and balance (first batch's best penalty ~100x the criterion), and
 # the runs from stage 4 spent their first 15 min restoring them.
