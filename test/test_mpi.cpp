@@ -127,7 +127,9 @@ TEST_F(Mpi, ResumedRunEndsLikeAnUninterruptedOne) {
 TEST_F(Mpi, HungRankEndsTheRunWithAClearErrorAndAResumableCheckpoint) {
     const std::string dir = out("hung");
     // Rank 1 stops answering in the second batch; the checkpoint after the first remains.
-    CommandResult r = stride("optimize " + kTiny + " -o " + dir + " --rank-timeout 2 --quiet", 2,
+    // A timeout of 10 s, not 2: under AddressSanitizer on a loaded machine a healthy
+    // rank's first candidate took over 2 s, and the run ended before its checkpoint.
+    CommandResult r = stride("optimize " + kTiny + " -o " + dir + " --rank-timeout 10 --quiet", 2,
                              "STRIDE_TEST_MPI_FAULT=hang:1:2");
     EXPECT_NE(r.status, 0);
     EXPECT_NE(r.err.find("rank 1 has not returned candidate"), std::string::npos) << r.err;
