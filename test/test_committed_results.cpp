@@ -8,6 +8,7 @@
 // from there: its start and reference paths resolve from that folder.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <string>
