@@ -238,7 +238,7 @@ Table parseCsv(const std::string& text, const std::string& file) {
             // (U+FEFF, a zero-width space): a name is what a write gives back.
             for (auto& c : cells) {
                 std::string name = trim(unquote(trim(c)));
-                if (name.compare(0, 3, "\xEF\xBB\xBF") == 0) name = trim(name.substr(3));
+                while (name.compare(0, 3, "\xEF\xBB\xBF") == 0) name = trim(name.substr(3));
                 t.columns.push_back(name);
             }
             t.header_line = line.number;

@@ -7,7 +7,11 @@
 #   2. ThreadSanitizer (gcc): the parallel-evaluation tests (thread pool,
 #      one-versus-several-threads determinism, the optimize job on 2 threads).
 #   3. libFuzzer (clang, with ASan + UBSan): each harness of fuzz/ for
-#      STRIDE_FUZZ_SECONDS (default 20) on its seed corpus fuzz/corpus/<name>/.
+#      STRIDE_FUZZ_SECONDS (default 20) on its seed corpus fuzz/corpus/<name>/,
+#      from the fixed libFuzzer seed STRIDE_FUZZ_SEED (default 1), so that CI
+#      replays the same inputs every run (a random seed made a clean commit
+#      fail when another seed reached a new finding); explore with other seeds
+#      and longer times before a stop, e.g. STRIDE_FUZZ_SEED=0 (random).
 #      A crash, a leak, a hang over 10 s or an escaped exception fails it; the
 #      input is left in build-fuzz/artifacts/.
 # Simbody, yaml-cpp and NLopt are Debian's uninstrumented libraries (see
@@ -19,6 +23,7 @@ bash scripts/install-deps.sh
 
 stages="${STRIDE_SANITIZER_STAGES:-asan tsan fuzz}"
 fuzz_seconds="${STRIDE_FUZZ_SECONDS:-20}"
+fuzz_seed="${STRIDE_FUZZ_SEED:-1}"
 jobs="$(nproc)"
 
 # configure DIR ARGS...: cmake into DIR, its output in DIR/build.log.
@@ -65,7 +70,7 @@ for s in $stages; do
       mkdir -p build-fuzz/artifacts
       for h in "${harnesses[@]}"; do
         found="$(mktemp -d)"  # new inputs go here, not into the committed corpus
-        if ! build-fuzz/fuzz/fuzz_"$h" -max_total_time="$fuzz_seconds" -timeout=10 -rss_limit_mb=2048 \
+        if ! build-fuzz/fuzz/fuzz_"$h" -max_total_time="$fuzz_seconds" -timeout=10 -rss_limit_mb=2048 -seed="$fuzz_seed" \
              -max_len=12000 -dict=fuzz/stride.dict -print_final_stats=1 \
              -artifact_prefix=build-fuzz/artifacts/"$h"- "$found" fuzz/corpus/"$h" \
              > build-fuzz/fuzz_"$h".log 2>&1; then

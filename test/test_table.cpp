@@ -150,6 +150,11 @@ TEST(Csv, ReadsCommentsCrLfBlankLinesAndQuotedNames) {
     EXPECT_EQ(stride::parseCsv(stride::formatCsv(q), "again.csv").columns, q.columns);
     EXPECT_THROW(stride::parseCsv("\"  \",x\n1,2\n", "blank.csv"), InputError);  // empty once trimmed
     EXPECT_EQ(stride::parseCsv("\"\xEF\xBB\xBFpct\",x\n0,1\n", "bom_in_quotes.csv").columns.front(), "pct");
+    // A name with two marks loses both, so that it reads back the same after a
+    // write (found by fuzz/fuzz_csv: a comment line first, then the marks).
+    const Table twoMarks = stride::parseCsv("# c\n\xEF\xBB\xBF\xEF\xBB\xBFseg\n", "two_marks.csv");
+    EXPECT_EQ(twoMarks.columns.front(), "seg");
+    EXPECT_EQ(stride::parseCsv(stride::formatCsv(twoMarks), "again.csv").columns, twoMarks.columns);
     // A quoted first name may start with '#'; written, it is quoted again (a
     // bare '#' line is a comment), and a '#' after a stray '\r' is a comment.
     const Table hash = stride::parseCsv("\"#n\",x\n0,1\n", "hash.csv");
