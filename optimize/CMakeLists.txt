@@ -40,6 +40,7 @@ add_library(stride_optimize
   objectives/passive_moments.cpp
   objectives/grf_impulse.cpp
   objectives/target_speed.cpp
+  objectives/speed_range.cpp
 )
 target_include_directories(stride_optimize PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(stride_optimize PUBLIC stride_optimizers stride_simulate)

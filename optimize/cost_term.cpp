@@ -60,6 +60,7 @@ void registerPeriodicity();
 void registerPassiveMoments();
 void registerGrfImpulse();
 void registerTargetSpeed();
+void registerSpeedRange();
 
 void registerBuiltinCostTerms() {
     static std::once_flag once;
@@ -73,6 +74,7 @@ void registerBuiltinCostTerms() {
         registerPassiveMoments();
         registerGrfImpulse();
         registerTargetSpeed();
+        registerSpeedRange();
     });
 }
 

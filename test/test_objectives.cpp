@@ -342,6 +342,28 @@ TEST(CostTerms, TargetSpeedIsTheSquaredSpeedError) {
     std::filesystem::remove_all(dir);
 }
 
+// The band version of eps_speed: free inside [min, max], squared distance to
+// the nearer edge outside, either edge optional.
+TEST(CostTerms, SpeedRangeCostsOnlyTheSquaredDistanceOutsideTheBand) {
+    Context c;
+    const auto floor = term("{type: SpeedRange, min_m_per_s: 3.05}");
+    const auto band = term("{type: SpeedRange, min_m_per_s: 3.0, max_m_per_s: 3.5}");
+    c.measures.speed = 2.95;
+    EXPECT_NEAR(floor->value(c.ctx()), 0.01, 1e-12);
+    EXPECT_NEAR(band->value(c.ctx()), 0.0025, 1e-12);
+    c.measures.speed = 3.2;
+    EXPECT_EQ(floor->value(c.ctx()), 0.0);
+    EXPECT_EQ(band->value(c.ctx()), 0.0);
+    c.measures.speed = 3.9;
+    EXPECT_EQ(floor->value(c.ctx()), 0.0);
+    EXPECT_NEAR(band->value(c.ctx()), 0.16, 1e-12);
+    c.measures.speed = std::nan("");
+    EXPECT_TRUE(std::isnan(floor->value(c.ctx())));
+    EXPECT_THROW(term("{type: SpeedRange}"), InputError);
+    EXPECT_THROW(term("{type: SpeedRange, min_m_per_s: 3.5, max_m_per_s: 3.0}"), InputError);
+    EXPECT_THROW(term("{type: SpeedRange, min_m_per_s: -1}"), InputError);
+}
+
 TEST(CostTerms, UnknownTypeOrKeyIsAnInputErrorAtItsKey) {
     try {
         makeCostTerm(Config::loadString("cost:\n  - {type: MinAct}\n  - {type: MinActt, weight: 1}\n", "e.yaml")["cost"].at(1));

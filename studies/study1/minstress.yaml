@@ -6,7 +6,8 @@
 # the stride duration; the initial angles and the trunk's initial velocity stay
 # at the start's. (With the trunk velocity free, the first runs from stage 4
 # slowed to 2.8-2.9 m/s within 20 min: every criterion here is cheaper slower.)
-# Penalties: periodicity, passive moments, horizontal impulse balance.
+# Penalties: periodicity, passive moments, horizontal impulse balance, a
+# speed floor.
 # Budget: at most 1 hour of wall time on 2 cores.
 name: minstress
 start: results/tracking_lowact/best.yaml
@@ -37,6 +38,13 @@ cost:
   # to 0.0007 and the criterion by 1-7 % in an hour. With the band, the same
   # MinCoT problem fell 9 % in its first 10 min on a third of the machine.
   - {type: GrfImpulse, weight: 1, scale: 0.05, tolerance: 0.03}
+  # Speed floor, 3.05 m/s (SpeedRange: (3.05 - v)^2 below it, 0 above). With
+  # the start's forward velocity fixed, MinAct and MinStress are cheaper
+  # slower: without the floor they ended at 2.92 and 3.02 m/s, under or at the
+  # 3.0 m/s the study's running is judged by (results/speed_free/). A floor,
+  # not a target, so the criterion still picks the speed above it. Scale 0.001:
+  # a 0.03 m/s shortfall costs as much as the start's criterion.
+  - {type: SpeedRange, weight: 1, scale: 0.001, min_m_per_s: 3.05}
 # sigma0 0.01, not 0.03: from a periodic, steady start, samples at 0.03 break
 # periodicity and balance (first batch's best penalty ~100x the criterion), and
 # the runs from stage 4 spent their first 15 min restoring them.

@@ -37,7 +37,7 @@
 # duration (0.72 s) and speed (3.0 m/s) lie outside the sprint bounds, so the
 # first candidate is the start clamped into them.
 name: sprint
-start: ../study1/results/minact/best.yaml
+start: ../study1/results/speed_free/minact/best.yaml
 model_changes:
   - {path: muscle_defaults.energetics.aerobic_scale, value: 1.0}   # anaerobic: S = 1.0
 variables:

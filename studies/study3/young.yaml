@@ -3,7 +3,7 @@
 # tracking solution (its tracking + MinAct variant, then per-muscle pattern
 # gains: results/tracking_lowact), nothing tracked, Miller's 191 decision
 # variables, with the periodicity, passive-moment and impulse
-# penalties. Its result may be study 1's: ../study1/results/minact/ is copied
+# penalties and a speed floor. Its result may be study 1's: ../study1/results/minact/ is copied
 # to results/young/ rather than optimized twice (README.md, "Runs"). Budget: at
 # most 1 hour on 2 cores.
 name: young
@@ -32,6 +32,9 @@ cost:
   # imbalance of 5 % costs as much as the start's criterion. Tolerance 0.03,
   # as study 1 (../study1/mincot.yaml): a band, not an equality.
   - {type: GrfImpulse, weight: 1, scale: 0.05, tolerance: 0.03}
+  # Speed floor 3.05 m/s, as study 1 (../study1/minact.yaml): without it
+  # MinAct slows to 2.92 m/s, under the 3.0 m/s of study 1's running bars.
+  - {type: SpeedRange, weight: 1, scale: 0.001, min_m_per_s: 3.05}
 # sigma0 0.01, not 0.03: from a periodic, steady start, samples at 0.03 break
 # periodicity and balance (first batch's best penalty ~100x the criterion), and
 # the runs from stage 4 spent their first 15 min restoring them.

@@ -1,5 +1,5 @@
 # stride solution: controls and initial state of one step (re-run with `stride simulate`)
-model: ../../../../models/runner2d.yaml
+model: ../../../../../models/runner2d.yaml
 stride_duration: 0.70436410792122861  # [s]
 arm_swing: {amplitude_bw: 0.24857525226834676, phase: 3.8798313994879741}
 mtp_stiffness: 256.49670111014137  # [N m/rad]

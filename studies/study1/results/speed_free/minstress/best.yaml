@@ -1,5 +1,5 @@
 # stride solution: controls and initial state of one step (re-run with `stride simulate`)
-model: ../../../../models/runner2d.yaml
+model: ../../../../../models/runner2d.yaml
 stride_duration: 0.70417966194700965  # [s]
 arm_swing: {amplitude_bw: 0.24877709393537367, phase: 3.6312879330834176}
 mtp_stiffness: 185.65981561658313  # [N m/rad]

@@ -1,5 +1,5 @@
 # stride solution: controls and initial state of one step (re-run with `stride simulate`)
-model: ../../../../models/runner2d.yaml
+model: ../../../../../models/runner2d.yaml
 stride_duration: 0.69530979246426261  # [s]
 arm_swing: {amplitude_bw: 0.24959695753903607, phase: 3.9544676323084569}
 mtp_stiffness: 285.9534017719825  # [N m/rad]
