@@ -4,6 +4,10 @@
 # and impulse penalties and Miller's 191 decision variables (study 1's
 # minact.yaml). Budget: 8 minutes of wall time on 2 cores (about 30,000
 # evaluations with the ros2 integrator on an idle machine).
+# Study 1's minact.yaml also has a 3.05 m/s speed floor (SpeedRange); the
+# quickstart has none: in 8 minutes it stays near its start's 3.06 m/s (its
+# committed run: 3.06 m/s, docs/quickstart), and MinAct slows only over the
+# hour (2.92 m/s without the floor, study1/results/speed_free/minact).
 name: quickstart-minact
 start: study1/results/tracking_lowact/best.yaml
 reference: ../data/reference/running_3.5ms_4subjects_mean_sd.csv
