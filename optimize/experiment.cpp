@@ -134,4 +134,9 @@ std::string Experiment::modelYaml() const {
            " with the experiment's model_changes)\n" + out.c_str() + "\n";
 }
 
+double belowFailures(double c, const FailureCost& f) {
+    const double t = f.base / 100, k = f.base / 1000;
+    return c <= t ? c : t + k * std::log1p((c - t) / k);
+}
+
 }  // namespace stride

@@ -14,10 +14,22 @@
 
 namespace stride {
 
+// A failed step costs more than any completed one. Penalties of a bad but
+// completed step reach 1e5 and beyond (periodicity in deg^2 and (deg/s)^2,
+// divided by its scale), and a failure costing less (the old default, 100)
+// drew CMA-ES toward falls (study 3's aged model). So failures start at 1e9,
+// and completed totals are kept below that by belowFailures().
 struct FailureCost {
-    double base = 100.0;            // cost of any failed step
-    double perMissingFraction = 100.0;  // plus this times the fraction of the step not reached
+    double base = 1e9;                // cost of any failed step
+    double perMissingFraction = 1e9;  // plus this times the fraction of the step not reached
 };
+
+// A completed step's total as the optimizer sees it: unchanged up to
+// base / 100; above, T + k ln(1 + (c - T) / k) with T = base / 100 and
+// k = base / 1000. Monotone with slope 1 at T, so every ranking among
+// completed steps is kept, and below 0.72 base for any finite c, so below
+// every failure.
+double belowFailures(double completedCost, const FailureCost& f);
 
 // The bound rule (optimization.md 1): when the optimum of a variable that
 // stands for a physical choice sits above `threshold` times its upper bound,

@@ -66,6 +66,8 @@ Evaluation RunnerEvaluator::evaluate(const std::vector<double>& x) {
         ev.status = static_cast<int>(StepStatus::NonFinite);
         cost = e_.failure.base;
         ev.parts.back() = cost;
+    } else {
+        cost = belowFailures(cost, e_.failure);  // the parts stay as computed
     }
     ev.cost = cost;
     return ev;

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <limits>
 #include <filesystem>
 #include <fstream>
 
@@ -548,6 +549,54 @@ TEST(RunnerEvaluator, FailuresRankByHowEarlyTheyFailed) {
     // The same x gives bitwise the same evaluation.
     EXPECT_EQ(ev.evaluate({0.0}).cost, early.cost);
     std::filesystem::remove_all(dir);
+}
+
+// With the default failure cost, a fall ranks behind a completed step even
+// when that step's penalties are large (here periodicity at scale 1e-4, far
+// above the old default of 100): an optimizer must never prefer falling.
+TEST(RunnerEvaluator, ByDefaultAFallCostsMoreThanAnyBadCompletedStep) {
+    const std::string dir = makeTempDir("obj");
+    Solution s = Solution::loadFile(fixtureSolutionPath());
+    s.modelFile = defaultModelPath();
+    s.save(dir + "/start.yaml");
+    {
+        std::ofstream out(dir + "/experiment.yaml");
+        out << "name: falls\nstart: start.yaml\n"
+               "variables:\n  initial_speeds: {trunk: [-300, 0]}\n"
+               "cost:\n  - {type: MinAct, scale: 1}\n"
+               "  - {type: Periodicity, scale: 1.0e-4}\n"
+               "optimizer: {type: cmaes}\n";
+    }
+    const Experiment e = Experiment::loadFile(dir + "/experiment.yaml");
+    RunnerEvaluator ev(e);
+    const Evaluation completed = ev.evaluate({1.0});  // trunk at 0 deg/s: the step completes
+    const Evaluation fell = ev.evaluate({0.0});       // trunk pitching at -300 deg/s: falls
+    ASSERT_EQ(completed.status, 0);
+    ASSERT_EQ(fell.status, static_cast<int>(StepStatus::Fell));
+    EXPECT_GT(completed.cost, 100.0);  // the old default would have ranked the fall first
+    EXPECT_GT(fell.cost, completed.cost);
+    EXPECT_TRUE(std::isfinite(fell.cost));
+    // The parts stay as computed (this step's periodicity alone is above 1e9).
+    EXPECT_GT(completed.parts[1], 1e9);
+    std::filesystem::remove_all(dir);
+}
+
+// belowFailures keeps every completed total under the failure cost and keeps
+// their order: identity up to base/100, then monotone, continuous, slope 1.
+TEST(RunnerEvaluator, CompletedTotalsStayBelowFailuresInTheSameOrder) {
+    const FailureCost f;  // base 1e9
+    EXPECT_EQ(belowFailures(-2.5, f), -2.5);
+    EXPECT_EQ(belowFailures(1e7, f), 1e7);
+    const double t = f.base / 100, h = 1.0;
+    EXPECT_NEAR((belowFailures(t + h, f) - belowFailures(t, f)) / h, 1.0, 1e-5);
+    double previous = belowFailures(t, f);
+    for (double c = 2 * t; c < 1e300; c *= 10) {
+        const double v = belowFailures(c, f);
+        EXPECT_GT(v, previous) << c;
+        EXPECT_LT(v, f.base) << c;
+        previous = v;
+    }
+    EXPECT_LT(belowFailures(std::numeric_limits<double>::max(), f), 0.72 * f.base);
 }
 
 // model_changes: an experiment changes any muscle parameter (for all or some

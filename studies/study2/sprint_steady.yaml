@@ -9,6 +9,9 @@
 # 5.8 m/s with the impulses balanced, the 5.8 m/s bar is beyond this model
 # (with these bounds on stride duration and posture), not the optimizer's
 # budget. sigma0 0.02: the start is a periodic sprint. 45 min on 2 threads.
+# Not run yet: a first start (3.5 min, 8,800 evaluations) was stopped to give
+# its cores to study 1 and 3. In that time no sample beat the start: the best
+# candidate cost 17.8, the start about 10 (speed -1, eps_grf's excess 11).
 name: sprint_steady
 start: results/sprint/best.yaml
 model_changes:

@@ -6,6 +6,11 @@
 # force-length unchanged; hip passive range 8 deg less in flexion, 13 deg less
 # in extension), plus eps_speed holding the young speed.
 #
+# Stage 2 of 2: from stage 1's result (older_half.yaml: the same problem on a
+# model aged half-way, 25 min), fully aged, for the rest of the hour (35 min).
+# Started from the young solution directly, this problem was still far from
+# periodic after 18 min (older_half.yaml says by how much).
+#
 # The young solution is study 1's MinAct result (the same problem as
 # young.yaml). `model:` names the default model explicitly: a result folder's
 # best.yaml may point at its own (changed) model.yaml, and the aging must be
@@ -14,7 +19,7 @@ name: older
 model: ../../models/runner2d.yaml
 model_changes:
   - {transform: aging, file: ../../models/transforms.yaml}
-start: ../study1/results/minact/best.yaml
+start: results/older_half/best.yaml   # stage 1 (older_half.yaml), from the young solution
 reference: ../../data/reference/running_3.5ms_4subjects_mean_sd.csv   # for the report only
 variables:
   excitations: true
@@ -46,7 +51,8 @@ cost:
   # divide by ~0): a 0.01 m/s error costs as much as the initial MinAct term,
   # 1 % of 3.5 m/s about 12 times as much (the bar is 1 %).
   - {type: TargetSpeed, weight: 1, scale: 1.0e-4, from_summary: ../study1/results/minact/summary.yaml}
-optimizer: {type: cmaes, sigma0: 0.03}
-budget: {evaluations: 1000000, wall_seconds: 3500}
+optimizer: {type: cmaes, sigma0: 0.01}
+# 2100 s: with stage 1 (1500 s), the hour.
+budget: {evaluations: 1000000, wall_seconds: 2100}
 seed: 31
 checkpoint: {every_seconds: 60}
