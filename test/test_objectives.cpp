@@ -520,21 +520,28 @@ TEST(DesignVariables, BadBoundsAreInputErrorsAtTheirKey) {
 // reached): finite, above any normal cost, and higher the earlier it failed.
 // The start pose falls forward within some 30 ms (zero excitation, trunk tilted
 // and rotating), so these evaluations are cheap.
+// The fixture solution on the default model, saved as `dir`/start.yaml, and
+// the experiment `body` (what follows `start:`) beside it, loaded.
+static Experiment experimentFromFixture(const std::string& dir, Solution start, const std::string& body) {
+    start.modelFile = defaultModelPath();
+    start.save(dir + "/start.yaml");
+    {
+        std::ofstream out(dir + "/experiment.yaml");
+        out << "name: falls\nstart: start.yaml\n" << body;
+    }
+    return Experiment::loadFile(dir + "/experiment.yaml");
+}
+
 TEST(RunnerEvaluator, FailuresRankByHowEarlyTheyFailed) {
     const std::string dir = makeTempDir("obj");
     Solution s = Solution::loadFile(fixtureSolutionPath());
-    s.modelFile = defaultModelPath();
     s.initialSpeedsDegPerS["trunk"] = -300;
-    s.save(dir + "/start.yaml");
-    {
-        std::ofstream out(dir + "/experiment.yaml");
-        out << "name: falls\nstart: start.yaml\nstart_excitations: 0\n"
-               "variables:\n  initial_angles: {trunk: [-44, -20]}\n"
-               "cost:\n  - {type: MinAct, scale: 1}\n"
-               "failure: {cost: 1000, per_missing_fraction: 500}\n"
-               "optimizer: {type: cmaes}\n";
-    }
-    const Experiment e = Experiment::loadFile(dir + "/experiment.yaml");
+    const Experiment e = experimentFromFixture(dir, s,
+                                               "start_excitations: 0\n"
+                                               "variables:\n  initial_angles: {trunk: [-44, -20]}\n"
+                                               "cost:\n  - {type: MinAct, scale: 1}\n"
+                                               "failure: {cost: 1000, per_missing_fraction: 500}\n"
+                                               "optimizer: {type: cmaes}\n");
     RunnerEvaluator ev(e);
     ASSERT_EQ(ev.partNames(), (std::vector<std::string>{"min_act", "failure"}));
     const Evaluation early = ev.evaluate({0.0});  // trunk -44 deg: falls almost at once
@@ -556,18 +563,11 @@ TEST(RunnerEvaluator, FailuresRankByHowEarlyTheyFailed) {
 // above the old default of 100): an optimizer must never prefer falling.
 TEST(RunnerEvaluator, ByDefaultAFallCostsMoreThanAnyBadCompletedStep) {
     const std::string dir = makeTempDir("obj");
-    Solution s = Solution::loadFile(fixtureSolutionPath());
-    s.modelFile = defaultModelPath();
-    s.save(dir + "/start.yaml");
-    {
-        std::ofstream out(dir + "/experiment.yaml");
-        out << "name: falls\nstart: start.yaml\n"
-               "variables:\n  initial_speeds: {trunk: [-300, 0]}\n"
-               "cost:\n  - {type: MinAct, scale: 1}\n"
-               "  - {type: Periodicity, scale: 1.0e-4}\n"
-               "optimizer: {type: cmaes}\n";
-    }
-    const Experiment e = Experiment::loadFile(dir + "/experiment.yaml");
+    const Experiment e = experimentFromFixture(dir, Solution::loadFile(fixtureSolutionPath()),
+                                               "variables:\n  initial_speeds: {trunk: [-300, 0]}\n"
+                                               "cost:\n  - {type: MinAct, scale: 1}\n"
+                                               "  - {type: Periodicity, scale: 1.0e-4}\n"
+                                               "optimizer: {type: cmaes}\n");
     RunnerEvaluator ev(e);
     const Evaluation completed = ev.evaluate({1.0});  // trunk at 0 deg/s: the step completes
     const Evaluation fell = ev.evaluate({0.0});       // trunk pitching at -300 deg/s: falls
