@@ -132,6 +132,7 @@ void Cmaes::begin(const std::vector<double>& start) {
     restartsDone_ = 0;
     lastStop_.clear();
     finished_.clear();
+    evaluateStart_ = true;
 }
 
 std::size_t Cmaes::candidatesPerBatch(std::size_t dimension) const {
@@ -140,7 +141,11 @@ std::size_t Cmaes::candidatesPerBatch(std::size_t dimension) const {
     return 4 + static_cast<std::size_t>(std::floor(3.0 * std::log(n)));
 }
 
-std::size_t Cmaes::nextBatchSize() const { return finished_.empty() ? lambda_ : 0; }
+std::size_t Cmaes::firstBatchSize(std::size_t dimension) const { return candidatesPerBatch(dimension) + 1; }
+
+std::size_t Cmaes::nextBatchSize() const {
+    return finished_.empty() ? lambda_ + (evaluateStart_ ? 1 : 0) : 0;
+}
 
 void Cmaes::ask(std::vector<std::vector<double>>& xs) {
     const auto n = static_cast<Eigen::Index>(n_);
@@ -153,6 +158,7 @@ void Cmaes::ask(std::vector<std::vector<double>>& xs) {
         for (std::size_t i = 0; i < n_; ++i) x[i] = mirror(samples_[k][static_cast<Eigen::Index>(i)]);
         xs.push_back(std::move(x));
     }
+    if (evaluateStart_) xs.push_back(start_);
 }
 
 void Cmaes::decompose() {
@@ -168,6 +174,7 @@ void Cmaes::decompose() {
 }
 
 void Cmaes::tell(const std::vector<std::vector<double>>& /*xs*/, const std::vector<double>& costs) {
+    evaluateStart_ = false;  // costs[lambda_], if any, is the start's: recorded, not ranked
     // Rank by cost, ties by index, so the order is fully determined.
     std::vector<std::size_t> order(lambda_);
     std::iota(order.begin(), order.end(), 0);

@@ -54,6 +54,7 @@ public:
     std::string name() const override { return "cmaes"; }
     std::string optionsText() const override;
     std::size_t candidatesPerBatch(std::size_t dimension) const override;
+    std::size_t firstBatchSize(std::size_t dimension) const override;  // lambda and the start
     const CmaesOptions& options() const { return options_; }
 
     // Fold any real number into [0, 1] (period 2); the identity on [0, 1].
@@ -97,6 +98,12 @@ private:
 
     // Between ask() and tell() only: the unmirrored samples.
     std::vector<Eigen::VectorXd> samples_;
+    // The first batch of a run from begin() also evaluates the start point
+    // itself (after the lambda samples; tell() does not rank it), so the best
+    // of a run is never worse than its start: a continuation from a good
+    // solution keeps it when the first samples at sigma0 are all worse. Not
+    // checkpointed: it is cleared by the first tell(), before any checkpoint.
+    bool evaluateStart_ = false;
 };
 
 }  // namespace stride

@@ -229,7 +229,7 @@ OptimizationOutcome runOptimization(JobPart& part, const OptimizeJobOptions& o,
     writeCsv(history.table(), historyPath);
     if (result.bestX.empty())  // (a gradient's stencil is n + 1 candidates)
         throw std::runtime_error("nothing was evaluated: the budget ended before the first batch of " +
-                                 std::to_string(optimizer->candidatesPerBatch(e.dimension())) +
+                                 std::to_string(optimizer->firstBatchSize(e.dimension())) +
                                  " candidates (give at least that many evaluations)");
 
     OptimizationOutcome outcome;

@@ -98,13 +98,16 @@ public:
     // Canonical text of the options; a checkpoint only resumes under the
     // same options.
     virtual std::string optionsText() const = 0;
-    // The most candidates a batch holds on a problem of this dimension (before
+    // The candidates of a batch on a problem of this dimension (before
     // any restart grows it): how many evaluations can run at once, so how many
     // ranks and threads one optimization can use.
     virtual std::size_t candidatesPerBatch(std::size_t dimension) const {
         (void)dimension;
         return 1;
     }
+    // The candidates of the first batch: the fewest evaluations a run can do
+    // (CMA-ES adds its start point to its first generation).
+    virtual std::size_t firstBatchSize(std::size_t dimension) const { return candidatesPerBatch(dimension); }
     // Exceptions of the evaluator or the checkpoint writer propagate; the last
     // checkpoint written stays valid to resume from.
     virtual OptimizationResult minimize(BatchEvaluator& evaluator, const RunSettings& settings) = 0;

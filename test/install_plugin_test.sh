@@ -101,7 +101,7 @@ awk -F'\t' -v k="$k" -v theta0="$theta0" -v sign="$sign" '
 # 5. `stride optimize` with the plugin's objective: its part is a column of
 # history.csv and, for the best solution, equals the peak of stride.csv's
 # right ankle dorsiflexion (weight 1, scale 1).
-run optimize.log "$stride" optimize "$ex/exo_experiment.yaml" -o "$work/opt" --budget 4 --threads 2 --quiet
+run optimize.log "$stride" optimize "$ex/exo_experiment.yaml" -o "$work/opt" --budget 5 --threads 2 --quiet
 grep -v '^#' "$work/opt/history.csv" | head -1 | tr ',' '\n' | grep -qx 'peak_dorsiflexion_r' ||
   fail "history.csv has no peak_dorsiflexion_r column"
 part=$(sed -n 's/^ *peak_dorsiflexion_r: *//p' "$work/opt/summary.yaml")

@@ -115,7 +115,7 @@ TEST_F(Mpi, TwoAndFourRanksGiveTheThreadedRunsBest) {
 
 TEST_F(Mpi, ResumedRunEndsLikeAnUninterruptedOne) {
     const std::string dir = out("resumed");
-    CommandResult r = stride("optimize " + kTiny + " -o " + dir + " --budget 4 --quiet", 2);
+    CommandResult r = stride("optimize " + kTiny + " -o " + dir + " --budget 5 --quiet", 2);
     ASSERT_EQ(r.status, 0) << r.err;
     ASSERT_TRUE(fs::exists(dir + "/checkpoint"));
     EXPECT_NE(readText(dir + "/best.yaml"), reference());  // one generation is not the end
@@ -133,7 +133,7 @@ TEST_F(Mpi, HungRankEndsTheRunWithAClearErrorAndAResumableCheckpoint) {
                              "STRIDE_TEST_MPI_FAULT=hang:1:2");
     EXPECT_NE(r.status, 0);
     EXPECT_NE(r.err.find("rank 1 has not returned candidate"), std::string::npos) << r.err;
-    EXPECT_NE(r.err.find("checkpoint at 4 evaluations, resumes the run with --resume"), std::string::npos)
+    EXPECT_NE(r.err.find("checkpoint at 5 evaluations, resumes the run with --resume"), std::string::npos)
         << r.err;
     EXPECT_FALSE(fs::exists(dir + "/best.yaml"));  // no result from a broken run
     r = stride("optimize " + kTiny + " -o " + dir + " --resume --threads 1 --quiet");
@@ -152,7 +152,7 @@ TEST_F(Mpi, DeadRankEndsTheRunWithAClearErrorAndAResumableCheckpoint) {
                 r.err.find(",1]") != std::string::npos)
         << r.err;
     EXPECT_FALSE(fs::exists(dir + "/best.yaml"));
-    EXPECT_NE(readText(dir + "/checkpoint").find("evaluations: 4\n"), std::string::npos);
+    EXPECT_NE(readText(dir + "/checkpoint").find("evaluations: 5\n"), std::string::npos);
     r = stride("optimize " + kTiny + " -o " + dir + " --resume --quiet", 2);
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_EQ(readText(dir + "/best.yaml"), reference());

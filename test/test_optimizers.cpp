@@ -301,6 +301,30 @@ TEST(OptimizeCmaes, Rastrigin10DWithRestarts) {
     EXPECT_LE(r.evaluations, 250000);
 }
 
+// A continuation from a good solution must not lose it: the start is
+// evaluated with the first batch, so the best of a run is never worse than
+// the start. Here the start is the minimum of a narrow well (cost 0) and
+// every sample at sigma0 0.2 lands on the plateau (cost 1): the best is the
+// start itself, found in the first batch (lambda + 1 evaluations), and a
+// point CMA-ES's samples alone never reach.
+TEST(OptimizeCmaes, TheBestIsNeverWorseThanTheStart) {
+    const Vec start(8, 0.37);
+    auto well = [&](const Vec& u) {
+        double d2 = 0;
+        for (std::size_t i = 0; i < u.size(); ++i) d2 += (u[i] - start[i]) * (u[i] - start[i]);
+        return d2 < 1e-12 ? d2 : 1.0;
+    };
+    CmaesOptions o;
+    o.sigma0 = 0.2;
+    Cmaes cmaes(o);
+    auto f = FunctionEvaluator::ofCost(well);
+    const auto firstBatch = static_cast<std::int64_t>(cmaes.firstBatchSize(start.size()));  // lambda + 1
+    const auto r = cmaes.minimize(f, settingsFor(start, firstBatch));
+    EXPECT_EQ(r.evaluations, firstBatch);
+    EXPECT_EQ(r.bestCost, 0.0);
+    EXPECT_EQ(r.bestX, start);
+}
+
 TEST(OptimizeCmaes, MirrorFoldsIntoTheBox) {
     EXPECT_EQ(Cmaes::mirror(0.3), 0.3);
     EXPECT_EQ(Cmaes::mirror(1.0), 1.0);

@@ -161,7 +161,7 @@ TEST(Sweep, EachVariantRunsIntoItsOwnDirectoryLikeTheSameSingleExperiment) {
     o.experimentFile = sourcePath(kSweep);
     o.outDir = dir + "/out";
     o.threads = 2;
-    o.maxEvaluations = 2;
+    o.maxEvaluations = 3;  // CMA-ES population 2 and the start
     o.quiet = true;
     ASSERT_EQ(stride::runOptimizeJob(o), 0);
     for (const char* v : {"vmax_x1.4", "weak_vas"}) {

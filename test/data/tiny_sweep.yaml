@@ -11,7 +11,7 @@ cost:
   - {type: MinAct, weight: 1}
   - {type: Periodicity, weight: 0.1, scale: initial}
 optimizer: {type: cmaes, sigma0: 0.05, population: 2}
-budget: {evaluations: 4}
+budget: {evaluations: 5}
 seed: 3
 checkpoint: {every_evaluations: 2}
 sweep:
