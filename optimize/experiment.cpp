@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 
 #include "common/plugins.h"
 #include "model/builtin_elements.h"
@@ -16,8 +17,8 @@ namespace stride {
 
 Experiment Experiment::loadFile(const std::string& path, const SweepVariant* variant) {
     const Config c = Config::loadFile(path);
-    c.allowOnly({"name", "description", "plugins", "model", "model_changes", "start",
-                 "start_excitations", "reference", "variables", "cost", "failure", "simulation",
+    c.allowOnly({"name", "description", "plugins", "model", "model_changes", "start", "start_excitations",
+                 "start_excitation_scale", "reference", "variables", "cost", "failure", "simulation",
                  "optimizer", "budget", "seed", "checkpoint", "sweep", "bound_rule"});
     // Built-in types first, so that a plugin's type of the same name replaces
     // the built-in one; then the plugins, before any model or term is made.
@@ -62,6 +63,30 @@ Experiment Experiment::loadFile(const std::string& path, const SweepVariant* var
     if (c.has("start_excitations")) {
         const double u = c.inRange("start_excitations", 0, 1);
         for (const auto& g : model->channelNames()) e.start.excitations[g].assign(ControlValues::kNodes, u);
+    }
+    if (c.has("start_excitation_scale")) {
+        // A continuation onto a weaker (or stronger) model: the start's
+        // pattern with every node times a factor, clamped to [0, 1], so that
+        // the muscles' forces start near the ones that made the step (study 3:
+        // Fo x 0.84 -> x 0.7 from the half-aged to the aged model, 1.2054).
+        // One number for every muscle, or a map muscle -> factor.
+        const Config scale = c["start_excitation_scale"];
+        if (c.has("start_excitations"))
+            scale.fail("scales the start's pattern: not with start_excitations");
+        std::map<std::string, double> factors;
+        if (scale.isMap()) {
+            for (const auto& g : scale.keys()) {
+                const auto& names = model->channelNames();
+                if (std::find(names.begin(), names.end(), g) == names.end())
+                    scale[g].fail("'" + g + "' is not a muscle of the model");
+                factors[g] = scale.positive(g);
+            }
+        } else {
+            const double f = c.positive("start_excitation_scale");
+            for (const auto& g : model->channelNames()) factors[g] = f;
+        }
+        for (const auto& [g, f] : factors)
+            for (double& u : e.start.excitations[g]) u = std::clamp(u * f, 0.0, 1.0);
     }
     e.start.modelPath = e.modelPath;
     e.start.controlsFor(*model);  // excitations match the model's muscles

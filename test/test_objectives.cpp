@@ -532,6 +532,42 @@ static Experiment experimentFromFixture(const std::string& dir, Solution start, 
     return Experiment::loadFile(dir + "/experiment.yaml");
 }
 
+// start_excitation_scale multiplies every node of the start's pattern and
+// clamps it to [0, 1] (a continuation onto a weaker model); the decision
+// variables' start values are the scaled nodes. Not with start_excitations,
+// and positive.
+TEST(ExperimentFile, StartExcitationScaleScalesAndClampsEveryNode) {
+    const std::string dir = makeTempDir("obj");
+    const Solution s = Solution::loadFile(fixtureSolutionPath());
+    const std::string body = "variables:\n  excitations: {muscles: [VAS]}\n"
+                             "cost:\n  - {type: MinAct, scale: 1}\noptimizer: {type: cmaes}\n";
+    const Experiment e = experimentFromFixture(dir, s, "start_excitation_scale: 3\n" + body);
+    std::size_t clamped = 0;
+    for (const auto& [channel, nodes] : s.excitations) {
+        const auto& scaled = e.start.excitations.at(channel);
+        ASSERT_EQ(scaled.size(), nodes.size()) << channel;
+        for (std::size_t k = 0; k < nodes.size(); ++k) {
+            EXPECT_DOUBLE_EQ(scaled[k], std::min(1.0, 3 * nodes[k])) << channel << " node " << k;
+            clamped += 3 * nodes[k] > 1.0;
+        }
+    }
+    EXPECT_GT(clamped, 0u);  // the clamp was exercised
+    const std::vector<double> x = e.variables.encode(e.start);
+    EXPECT_EQ(e.variables.decode(x, e.start).excitations.at("VAS"), e.start.excitations.at("VAS"));
+    // A map scales the muscles it names and no other.
+    const Experiment some = experimentFromFixture(dir, s, "start_excitation_scale: {SOL: 0.5, GAS: 3}\n" + body);
+    for (const auto& [channel, nodes] : s.excitations) {
+        const double f = channel == "SOL" ? 0.5 : channel == "GAS" ? 3.0 : 1.0;
+        for (std::size_t k = 0; k < nodes.size(); ++k)
+            EXPECT_DOUBLE_EQ(some.start.excitations.at(channel)[k], std::min(1.0, f * nodes[k])) << channel;
+    }
+    EXPECT_THROW(experimentFromFixture(dir, s, "start_excitation_scale: {SOLEUS: 0.5}\n" + body), InputError);
+    EXPECT_THROW(experimentFromFixture(dir, s, "start_excitation_scale: 0\n" + body), InputError);
+    EXPECT_THROW(experimentFromFixture(dir, s, "start_excitation_scale: 1.2\nstart_excitations: 0.1\n" + body),
+                 InputError);
+    std::filesystem::remove_all(dir);
+}
+
 TEST(RunnerEvaluator, FailuresRankByHowEarlyTheyFailed) {
     const std::string dir = makeTempDir("obj");
     Solution s = Solution::loadFile(fixtureSolutionPath());

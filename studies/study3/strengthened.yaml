@@ -9,6 +9,12 @@ model_changes:
   - {transform: aging, file: ../../models/transforms.yaml}
   - {muscles: [HAM, SOL, GAS], restore: [pcsa, specific_tension], from: ../../models/runner2d.yaml}
 start: results/older/best.yaml
+# The three restored muscles are 1/0.7 times as strong as in the older run:
+# their excitation nodes start at 0.7 times the older solution's, so they
+# start near the forces that made its step. Simulated on this model, a
+# periodic older solution (a 5-min probe) was 625 deg^2 from periodic with
+# its excitations unchanged, 269 at 0.85 and 27 at 0.7 (eps_theta).
+start_excitation_scale: {HAM: 0.7, SOL: 0.7, GAS: 0.7}
 reference: ../../data/reference/running_3.5ms_4subjects_mean_sd.csv   # for the report only
 variables:
   excitations: true
@@ -29,7 +35,9 @@ cost:
   # as study 1 (../study1/mincot.yaml): a band, not an equality.
   - {type: GrfImpulse, weight: 1, scale: 0.05, tolerance: 0.03}
   - {type: TargetSpeed, weight: 1, scale: 1.0e-4, from_summary: ../study1/results/minact/summary.yaml}
-optimizer: {type: cmaes, sigma0: 0.03}
-budget: {evaluations: 1000000, wall_seconds: 3500}
+# sigma0 0.01, as older.yaml: a continuation from a nearly periodic start.
+optimizer: {type: cmaes, sigma0: 0.01}
+# 30 min: the start is close to periodic (the bar is 1 hour).
+budget: {evaluations: 1000000, wall_seconds: 1800}
 seed: 41
 checkpoint: {every_seconds: 60}
