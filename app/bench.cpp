@@ -85,10 +85,13 @@ Analyzed analyze(const BenchConfig& c, const stride::Solution& sol) {
 }
 
 // Throughput (simulations per second) of `threads` workers, each with its own
-// model, each running `runs` simulations.
+// model (warmed up by one untimed simulation), each running `runs` simulations.
 double throughput(const stride::Solution& sol, int threads, int runs, const stride::SimulateOptions& o) {
     std::vector<BenchConfig> configs;
-    for (int t = 0; t < threads; ++t) configs.push_back(makeConfig("worker", sol, o));
+    for (int t = 0; t < threads; ++t) {
+        configs.push_back(makeConfig("worker", sol, o));
+        timedRun(configs.back(), sol);
+    }
     const auto t0 = Clock::now();
     std::vector<std::thread> pool;
     for (int t = 0; t < threads; ++t)
@@ -106,7 +109,8 @@ int benchCommand(const std::vector<std::string>& args) {
     int repeat = 5;
     bool json = false;
     double referenceAccuracy = 1e-8;
-    int threadRuns = 6;
+    int threadRuns = 20;
+    int threadRounds = 7;
     stride::SimulateOptions fastOptions;  // empty and 0: the model file's
     for (std::size_t i = 0; i < args.size(); ++i) {
         const std::string& a = args[i];
@@ -118,6 +122,7 @@ int benchCommand(const std::vector<std::string>& args) {
         else if (a == "--repeat") repeat = std::max(1, std::stoi(value()));
         else if (a == "--reference-accuracy") referenceAccuracy = std::stod(value());
         else if (a == "--thread-runs") threadRuns = std::max(1, std::stoi(value()));
+        else if (a == "--thread-rounds") threadRounds = std::max(1, std::stoi(value()));
         else if (a == "--integrator") fastOptions.integrator = value();
         else if (a == "--accuracy") fastOptions.accuracy = std::stod(value());
         else if (a == "--max-step") fastOptions.maxStep = std::stod(value());
@@ -172,9 +177,26 @@ int benchCommand(const std::vector<std::string>& args) {
     const double w0 = median(baseline.wall), w1 = median(fast.wall);
     const double r0 = baseline.last.endTime / w0, r1 = simSeconds / w1;
 
-    const double one = throughput(sol, 1, threadRuns, fastOptions);
-    const double two = throughput(sol, 2, threadRuns, fastOptions);
-    const double threads2 = two / one;
+    // The two-thread ratio of `threadRounds` rounds, each measuring one and two
+    // workers back to back (in alternating order, so a drift of the machine's
+    // speed does not favour either): the median ratio, and its range. One
+    // pair alone varied by +-8 % between runs on a 2-core VM.
+    std::vector<double> ratios, ones, twos;
+    for (int k = 0; k < threadRounds; ++k) {
+        double one = 0, two = 0;
+        if (k % 2 == 0) {
+            one = throughput(sol, 1, threadRuns, fastOptions);
+            two = throughput(sol, 2, threadRuns, fastOptions);
+        } else {
+            two = throughput(sol, 2, threadRuns, fastOptions);
+            one = throughput(sol, 1, threadRuns, fastOptions);
+        }
+        ones.push_back(one);
+        twos.push_back(two);
+        ratios.push_back(two / one);
+    }
+    const double threads2 = median(ratios), one = median(ones), two = median(twos);
+    const auto [ratioMin, ratioMax] = std::minmax_element(ratios.begin(), ratios.end());
 
     std::printf("\n%-10s %10s %10s %9s %9s %12s %10s %10s %10s %10s\n", "config", "wall [ms]",
                 "realtime", "steps", "realiz.", "angle [deg]", "GRF [BW]", "speed", "CoT", "stride L");
@@ -190,8 +212,8 @@ int benchCommand(const std::vector<std::string>& args) {
                 reference.last.endTime / reference.last.wallSeconds, reference.last.integratorSteps,
                 reference.last.realizations);
     std::printf("\nspeedup of fast over baseline: %.2fx; two threads: %.2fx the throughput of one "
-                "(%.2f vs %.2f simulations/s)\n",
-                r1 / r0, threads2, two, one);
+                "(median of %d rounds, %.2f-%.2fx; %.2f vs %.2f simulations/s)\n",
+                r1 / r0, threads2, threadRounds, *ratioMin, *ratioMax, two, one);
     std::printf("worst angle: %s (%.4f deg RMS), worst GRF: %s (%.4f BW RMS)\n", dFast.worstAngle.c_str(),
                 dFast.maxAngleRmsDeg, dFast.worstGrf.c_str(), dFast.maxGrfRmsBW);
     if (json) {

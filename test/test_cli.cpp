@@ -135,7 +135,7 @@ TEST_F(Cli, UsageErrorsExitWithStatus2) {
 // object as the last line with the keys the speed issue names, and ratios
 // that say the default is faster than the RK-Merson baseline and accurate.
 TEST_F(Cli, BenchPrintsATableThenOneJsonLine) {
-    const CliResult r = stride("bench --repeat 1 --thread-runs 1 --reference-accuracy 1e-6 --json");
+    const CliResult r = stride("bench --repeat 1 --thread-runs 1 --thread-rounds 1 --reference-accuracy 1e-6 --json");
     ASSERT_EQ(r.status, 0) << r.err;
     const auto lastLine = r.out.substr(r.out.rfind('{'));
     for (const char* key : {"sim_seconds", "baseline_realtime_factor", "realtime_factor", "speedup_vs_baseline",

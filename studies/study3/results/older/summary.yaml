@@ -1,101 +1,101 @@
 # stride simulate: measures of one simulated stride (analysis.md); units in the key names
 status: ok
-end_time_s: 0.3503539388
-target_time_s: 0.3503539388
-speed_m_per_s: 2.977239626
-stride_length_m: 2.08617526
-stride_frequency_hz: 1.42712824
-stance_fraction: 0.4362158417
-flight_fraction: 0.1261530029
-toe_off_fraction: 0.3538863979
-metabolic_power_w_per_kg: 14.46915607
-cot_j_per_m_kg: 4.859923247
-muscle_energy_step_j: 268.8365694
-peak_vgrf_bw: 3.871396538
+end_time_s: 0.3360546671
+target_time_s: 0.3360546671
+speed_m_per_s: 3.052189126
+stride_length_m: 2.051404801
+stride_frequency_hz: 1.487853165
+stance_fraction: 0.3498778861
+flight_fraction: 0.2988213034
+toe_off_fraction: 0.3554405745
+metabolic_power_w_per_kg: 13.99501996
+cot_j_per_m_kg: 4.585240097
+muscle_energy_step_j: 248.1448557
+peak_vgrf_bw: 2.601742484
 impact_peak_bw: .nan
 impact_peak_distinct: false
 loading_rate_bw_per_s: .nan
 knee_flexion_heelstrike_deg: 13.3293
-knee_flexion_stance_max_deg: 29.54299583
-knee_flexion_swing_max_deg: 72.14552342
-knee_rom_stance_deg: 16.21369583
-knee_rom_swing_deg: 61.0454227
-external_work_j_per_m_kg: 0.5498524048
-com_vertical_excursion_m: 0.05052559618
-peak_knee_contact_bw: 7.233163394
+knee_flexion_stance_max_deg: 27.6856808
+knee_flexion_swing_max_deg: 105.1198808
+knee_rom_stance_deg: 14.3563808
+knee_rom_swing_deg: 91.72244915
+external_work_j_per_m_kg: 0.7328753837
+com_vertical_excursion_m: 0.03903706967
+peak_knee_contact_bw: 7.624356657
 periodicity:
-  ok: false
-  eps_theta: 1064.050405
+  ok: true
+  eps_theta: 0
   eps_omega: 0
   angle_error_deg:
-    trunk: -6.48283438
-    thigh_r: -19.03983978
-    shank_r: -20.11416688
-    foot_r: -11.59252876
-    toes_r: -7.885625142
-    thigh_l: -4.296962358
-    shank_l: 3.759808461
-    foot_l: 3.611306145
-    toes_l: 3.566044204
+    trunk: -1.995895612
+    thigh_r: 1.999631168
+    shank_r: 1.931499518
+    foot_r: -1.903560759
+    toes_r: -1.818551029
+    thigh_l: -0.3402194693
+    shank_l: 1.754027985
+    foot_l: 1.670721445
+    toes_l: 1.628670217
   velocity_error_deg_per_s:
-    trunk: -5.216672312
-    thigh_r: 8.851784495
-    shank_r: -11.07855691
-    foot_r: 14.49551539
-    toes_r: -0.3412054472
-    thigh_l: 8.984123807
-    shank_l: -12.17021552
-    foot_l: -3.803307103
-    toes_l: -3.046710473
+    trunk: 14.99638759
+    thigh_r: 14.98255737
+    shank_r: 14.96894934
+    foot_r: -14.95952817
+    toes_r: -2.061884364
+    thigh_l: 14.68320726
+    shank_l: 14.96862363
+    foot_l: -1.832694646
+    toes_l: -2.49965321
 criteria:
-  min_act: 3.060980451
-  min_stress: 1817.736834
-  min_cot: 4.225107029
-  max_speed: -2.977239626
-  passive_moment_integral: 119.5526137
-  grf_impulse_imbalance: 3.506002359
+  min_act: 3.077849635
+  min_stress: 1501.994083
+  min_cot: 3.966012414
+  max_speed: -3.052189126
+  passive_moment_integral: 143.4818371
+  grf_impulse_imbalance: 0.03865950488
 reference: "../../data/reference/running_3.5ms_4subjects_mean_sd.csv"
 rmse_sd:
-  ankle: 2.049932374
-  grf_x: 8.283761066
-  grf_y: 15.55911515
-  hip: 0.5057089191
-  knee: 2.415353618
-  mean: 5.762774226
+  ankle: 1.715045686
+  grf_x: 3.681520963
+  grf_y: 7.310588918
+  hip: 0.7102118753
+  knee: 1.85514059
+  mean: 3.054501606
 rmse_abs:
-  ankle_deg: 8.287474618
-  grf_x_bw: 0.1437144925
-  grf_y_bw: 0.7288126617
-  hip_deg: 4.071031253
-  knee_deg: 17.4261046
+  ankle_deg: 6.933593406
+  grf_x_bw: 0.06387049464
+  grf_y_bw: 0.3424391243
+  hip_deg: 5.717310159
+  knee_deg: 13.38432341
 muscles:
-  BF: {energy_j: 15.04916636, peak_stress_n_per_cm2: 21.20690926, peak_sec_strain: 0.03113613187}
-  GAS: {energy_j: 29.19191718, peak_stress_n_per_cm2: 20.1389196, peak_sec_strain: 0.03034198947}
-  GLU: {energy_j: 34.37174571, peak_stress_n_per_cm2: 30.29140777, peak_sec_strain: 0.03721222814}
-  HAM: {energy_j: 52.92889808, peak_stress_n_per_cm2: 23.98118781, peak_sec_strain: 0.03311016266}
-  ILP: {energy_j: 27.66296462, peak_stress_n_per_cm2: 22.35228469, peak_sec_strain: 0.03196589922}
-  RF: {energy_j: 14.53682672, peak_stress_n_per_cm2: 15.70533924, peak_sec_strain: 0.02679474479}
-  SOL: {energy_j: 18.22429421, peak_stress_n_per_cm2: 25.0269552, peak_sec_strain: 0.03382439031}
-  TA: {energy_j: 26.43182788, peak_stress_n_per_cm2: 22.93225519, peak_sec_strain: 0.03237790167}
-  VAS: {energy_j: 50.43892867, peak_stress_n_per_cm2: 20.99570248, peak_sec_strain: 0.03098069495}
-sim_wall_time_s: 0.023112787
-integrator_steps: 186
+  BF: {energy_j: 12.66421869, peak_stress_n_per_cm2: 14.78516997, peak_sec_strain: 0.02599795066}
+  GAS: {energy_j: 29.12514589, peak_stress_n_per_cm2: 20.92211555, peak_sec_strain: 0.03092635716}
+  GLU: {energy_j: 31.54674428, peak_stress_n_per_cm2: 20.39758195, peak_sec_strain: 0.03053622229}
+  HAM: {energy_j: 49.83467134, peak_stress_n_per_cm2: 27.06394013, peak_sec_strain: 0.03517397552}
+  ILP: {energy_j: 30.74816348, peak_stress_n_per_cm2: 28.52024402, peak_sec_strain: 0.03610792965}
+  RF: {energy_j: 13.66476734, peak_stress_n_per_cm2: 9.93902473, peak_sec_strain: 0.0213156139}
+  SOL: {energy_j: 17.78431157, peak_stress_n_per_cm2: 26.2983997, peak_sec_strain: 0.03467293604}
+  TA: {energy_j: 23.92480112, peak_stress_n_per_cm2: 18.72685761, peak_sec_strain: 0.02925892888}
+  VAS: {energy_j: 38.852032, peak_stress_n_per_cm2: 22.93294496, peak_sec_strain: 0.03237843689}
+sim_wall_time_s: 0.008242047
+integrator_steps: 156
 optimization:
   experiment: "older.yaml"
   optimizer: cmaes
   decision_variables: 194
-  evaluations: 84873
-  wall_time_s: 2100.84
+  evaluations: 364212
+  wall_time_s: 2100.36
   threads: 2
   ranks: 1
   seed: 31
-  best_cost: 2256.7520248736405
+  best_cost: 1.248437192524116
   stop_reason: time budget used
   stop_detail: ""
   cost_parts:
-    min_act: 1.4367698255069996
-    periodicity: 2128.1008104150437
-    passive_moments: 0.013546012294350101
-    grf_impulse: 69.520047175852497
-    target_speed: 57.68085144494291
+    min_act: 1.0542921213313829
+    periodicity: 0
+    passive_moments: 0.010986723945671654
+    grf_impulse: 0.17319009752346626
+    target_speed: 0.0099682497235952013
     failure: 0
