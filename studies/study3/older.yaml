@@ -23,11 +23,11 @@ start: results/older_half/best.yaml   # stage 1 (older_half.yaml), from the youn
 # Every excitation node of stage 1's result times Fo_half / Fo_aged =
 # (0.9 x 0.9375) / 0.7 = 1.2054 (clamped to 1): the aged muscles start near the
 # forces that made stage 1's step. Simulated on the aged model, the stage-1
-# result unscaled is 873 deg^2 from periodic (eps_theta), scaled 1.1 247,
-# 1.21 184, 1.3 181; and in 5-min probes (1 thread) from the scaled start,
-# sigma0 0.01 and 0.003 both reached a periodic step at the young speed.
-# Unscaled, with sigma0 0.01, the stage ran its 35 min without a periodic
-# step (eps_theta 1064 at the end).
+# result unscaled is 873 deg^2 from periodic in its angles (eps_theta),
+# scaled 1.1 247, 1.21 184, 1.3 181. With the same seed, the periodicity
+# penalty was 0 after 1,122 evaluations from the scaled start; from the
+# unscaled one it was 6,036 after 19,380 and the stage ran its 35 min
+# without a periodic step (eps_theta 1064 at the end).
 start_excitation_scale: 1.2054
 reference: ../../data/reference/running_3.5ms_4subjects_mean_sd.csv   # for the report only
 variables:

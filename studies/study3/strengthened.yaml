@@ -11,9 +11,10 @@ model_changes:
 start: results/older/best.yaml
 # The three restored muscles are 1/0.7 times as strong as in the older run:
 # their excitation nodes start at 0.7 times the older solution's, so they
-# start near the forces that made its step. Simulated on this model, a
-# periodic older solution (a 5-min probe) was 625 deg^2 from periodic with
-# its excitations unchanged, 269 at 0.85 and 27 at 0.7 (eps_theta).
+# start near the forces that made its step. Simulated on this model, the
+# older result is 516 deg^2 (eps_theta) and 318,699 (deg/s)^2 (eps_omega)
+# from periodic with its excitations unchanged, 31 and 2,644 at 0.7 (a 5-min
+# probe's periodic older solution: 625 unchanged, 269 at 0.85, 27 at 0.7).
 start_excitation_scale: {HAM: 0.7, SOL: 0.7, GAS: 0.7}
 reference: ../../data/reference/running_3.5ms_4subjects_mean_sd.csv   # for the report only
 variables:
