@@ -1,4 +1,4 @@
-# model of experiment sprint (../study1/results/minact/../../../../models/runner2d.yaml with the experiment's model_changes)
+# model of experiment sprint (../study1/results/speed_free/minact/../../../../../models/runner2d.yaml with the experiment's model_changes)
 name: runner2d
 format_version: 1
 body:
