@@ -73,17 +73,17 @@ Experiment Experiment::loadFile(const std::string& path, const SweepVariant* var
         const Config scale = c["start_excitation_scale"];
         if (c.has("start_excitations"))
             scale.fail("scales the start's pattern: not with start_excitations");
+        const auto& names = model->channelNames();
         std::map<std::string, double> factors;
         if (scale.isMap()) {
             for (const auto& g : scale.keys()) {
-                const auto& names = model->channelNames();
                 if (std::find(names.begin(), names.end(), g) == names.end())
-                    scale[g].fail("'" + g + "' is not a muscle of the model");
+                    scale[g].fail("the model has no muscle '" + g + "'");
                 factors[g] = scale.positive(g);
             }
         } else {
             const double f = c.positive("start_excitation_scale");
-            for (const auto& g : model->channelNames()) factors[g] = f;
+            for (const auto& g : names) factors[g] = f;
         }
         for (const auto& [g, f] : factors)
             for (double& u : e.start.excitations[g]) u = std::clamp(u * f, 0.0, 1.0);
