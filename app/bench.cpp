@@ -10,6 +10,7 @@
 // fast runs alternate so that a change in machine load hits both alike; the
 // median of the repeats is reported.
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -85,21 +86,27 @@ Analyzed analyze(const BenchConfig& c, const stride::Solution& sol) {
 }
 
 // Throughput (simulations per second) of `threads` workers, each with its own
-// model (warmed up by one untimed simulation), each running `runs` simulations.
+// model (warmed up by one untimed simulation), sharing threads x runs
+// simulations: a worker takes the next one when it is free, as the
+// optimizer's thread pool hands out candidates. (A fixed share per worker
+// timed the slower worker: a host that slowed one vCPU for a while left the
+// other idle at the end.)
 double throughput(const stride::Solution& sol, int threads, int runs, const stride::SimulateOptions& o) {
     std::vector<BenchConfig> configs;
     for (int t = 0; t < threads; ++t) {
         configs.push_back(makeConfig("worker", sol, o));
         timedRun(configs.back(), sol);
     }
+    const int total = threads * runs;
+    std::atomic<int> next{0};
     const auto t0 = Clock::now();
     std::vector<std::thread> pool;
     for (int t = 0; t < threads; ++t)
         pool.emplace_back([&, t] {
-            for (int k = 0; k < runs; ++k) configs[t].last = configs[t].sim->simulate(sol, stride::Detail::Cost);
+            while (next.fetch_add(1) < total) configs[t].last = configs[t].sim->simulate(sol, stride::Detail::Cost);
         });
     for (auto& th : pool) th.join();
-    return threads * runs / seconds(t0);
+    return total / seconds(t0);
 }
 
 }  // namespace
