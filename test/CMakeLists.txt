@@ -80,6 +80,10 @@ if(EXISTS /usr/bin/python3)
   add_test(NAME plot_study3 COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/plot_study3_test.py
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(plot_study3 PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+  # study 2's README table on stand-in results (~1 s CPU)
+  add_test(NAME table_study2 COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/table_study2_test.py
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(table_study2 PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 else()
   message(STATUS "plot_study test not registered: no /usr/bin/python3")
 endif()

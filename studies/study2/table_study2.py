@@ -1,0 +1,114 @@
+#!/usr/bin/python3
+"""The results table of study 2 (markdown) from each run's summary.yaml.
+
+usage:
+  /usr/bin/python3 studies/study2/table_study2.py [--readme studies/study2/README.md]
+      [--nominal NAME] NAME=DIR [NAME=DIR ...]
+
+One row per run, in the order given: speed, its change against the nominal run
+(--nominal, default the first NAME), stride length and frequency, stance (ms and
+% of the stride), flight, CoT, peak vertical GRF, horizontal impulse imbalance,
+periodicity, simulation status, and the optimization (evaluations, minutes,
+stop reason). A sweep's folder holds its final attempt's results (summary.yaml's
+bound_rule says which attempt). With --readme the table replaces the text between
+the lines '<!-- study2-table:begin -->' and '<!-- study2-table:end -->' of that
+file instead of being printed. Uses studies/plot_study.py's YAML reader (so the
+same /usr/bin/python3 with matplotlib). Bad input: a message naming the file and
+key, exit status 2.
+"""
+import argparse
+import math
+import os
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, ".."))
+import plot_study as ps  # noqa: E402  (its YAML reader and README blocks)
+
+BEGIN, END = "<!-- study2-table:begin -->", "<!-- study2-table:end -->"
+HEADER = ("| run | speed [m/s] | vs nominal | stride length [m] | stride frequency [Hz] | stance [ms] (%) | "
+          "flight [%] | CoT [J/(m kg)] | peak vGRF [BW] | impulse imbalance | periodic | status | "
+          "optimization |")
+
+
+def fmt(v, decimals):
+    return "-" if v is None or not math.isfinite(v) else "%.*f" % (decimals, v)
+
+
+class Run:
+    def __init__(self, name, directory):
+        self.name, self.dir = name, directory
+        self.path = os.path.join(directory, "summary.yaml")
+        if not os.path.isfile(self.path):
+            raise ps.InputError("%s: no summary.yaml (run '%s')" % (self.path, name))
+        self.summary = ps.read_yaml(self.path)
+
+    def value(self, key, factor=1.0):
+        return factor * ps.number(self.summary, key, self.path, KeyError)
+
+    def optional(self, key):
+        return ps.number(self.summary, key, self.path)
+
+
+def row(run, nominal_speed):
+    v = run.value("speed_m_per_s")
+    f = run.value("stride_frequency_hz")
+    stance = run.value("stance_fraction")
+    change = "%+.1f %%" % (100 * (v - nominal_speed) / nominal_speed) if nominal_speed else "-"
+    per = run.summary.get("periodicity") or {}
+    periodic = "yes" if per.get("ok") is True else "no"
+    opt = run.summary.get("optimization") or {}
+    if opt:
+        minutes = ps.number(run.summary, "optimization.wall_time_s", run.path) / 60
+        optimization = "%s evaluations, %s min, %s" % (opt.get("evaluations", "?"), fmt(minutes, 0),
+                                                       opt.get("stop_reason", "?"))
+    else:
+        optimization = "-"
+    cells = [run.name, fmt(v, 3), change, fmt(run.value("stride_length_m"), 3), fmt(f, 3),
+             "%s (%s)" % (fmt(1000 * stance / f if f else float("nan"), 0), fmt(100 * stance, 1)),
+             fmt(100 * run.value("flight_fraction"), 1), fmt(run.value("cot_j_per_m_kg"), 2),
+             fmt(run.value("peak_vgrf_bw"), 2), fmt(run.optional("criteria.grf_impulse_imbalance"), 3),
+             periodic, str(run.summary.get("status", "?")), optimization]
+    return "| " + " | ".join(cells) + " |"
+
+
+def table(runs, nominal):
+    v0 = nominal.value("speed_m_per_s")
+    lines = [HEADER, "|" + "---|" * HEADER.count(" | ") + "---|"]
+    lines += [row(r, v0) for r in runs]
+    return "\n".join(lines) + "\n"
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(description=__doc__.split("\n")[0],
+                                formatter_class=argparse.RawDescriptionHelpFormatter,
+                                epilog="\n".join(__doc__.split("\n")[2:]))
+    p.add_argument("runs", nargs="+", metavar="NAME=DIR")
+    p.add_argument("--nominal", help="the run the speed change is against (default: the first)")
+    p.add_argument("--readme", help="replace the table block of this markdown file")
+    a = p.parse_args(argv)
+    try:
+        runs = []
+        for spec in a.runs:
+            name, sep, directory = spec.partition("=")
+            if not sep or not name or not directory:
+                raise ps.InputError("argument '%s': expected NAME=DIR" % spec)
+            runs.append(Run(name, directory))
+        names = [r.name for r in runs]
+        nominal_name = a.nominal or names[0]
+        if nominal_name not in names:
+            raise ps.InputError("--nominal '%s': not one of the runs (%s)" % (nominal_name, ", ".join(names)))
+        text = table(runs, runs[names.index(nominal_name)])
+        if a.readme:
+            ps.replace_block(a.readme, BEGIN, END, text)
+            print("wrote the table into", a.readme)
+        else:
+            sys.stdout.write(text)
+    except ps.InputError as e:
+        print("table_study2: error: %s" % e, file=sys.stderr)
+        return 2
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
