@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "optimize/option_reading.h"
+
 namespace stride {
 
 namespace {
@@ -28,8 +30,7 @@ std::vector<std::string> muscles(const Config& block, const std::vector<std::str
     const Config m = block["muscles"];
     for (std::size_t i = 0; i < m.size(); ++i) {
         const std::string g = m.at(i).asString();
-        if (std::find(groups.begin(), groups.end(), g) == groups.end())
-            m.at(i).fail("the model has no muscle '" + g + "'");
+        option::requireMuscle(m.at(i), g, groups);
         which.push_back(g);
     }
     return which;

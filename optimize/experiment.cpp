@@ -12,6 +12,7 @@
 #include "model/runner_model.h"
 #include "optimize/cost_term.h"
 #include "optimize/model_changes.h"
+#include "optimize/option_reading.h"
 
 namespace stride {
 
@@ -77,8 +78,7 @@ Experiment Experiment::loadFile(const std::string& path, const SweepVariant* var
         std::map<std::string, double> factors;
         if (scale.isMap()) {
             for (const auto& g : scale.keys()) {
-                if (std::find(names.begin(), names.end(), g) == names.end())
-                    scale[g].fail("the model has no muscle '" + g + "'");
+                option::requireMuscle(scale[g], g, names);
                 factors[g] = scale.positive(g);
             }
         } else {

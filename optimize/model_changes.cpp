@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "common/plugins.h"
+#include "optimize/option_reading.h"
 #include "passive/riener_edrich.h"
 #include "simulate/solution.h"
 
@@ -69,8 +70,7 @@ std::vector<std::string> selectedMuscles(const Config& mc, const std::vector<std
     std::vector<std::string> which;
     for (std::size_t k = 0; k < mc.size(); ++k) {
         const std::string n = mc.at(k).asString();
-        if (std::find(names.begin(), names.end(), n) == names.end())
-            mc.at(k).fail("the model has no muscle '" + n + "' (muscles: " + joined(names) + ")");
+        option::requireMuscle(mc.at(k), n, names);
         which.push_back(n);
     }
     return which;

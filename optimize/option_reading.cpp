@@ -1,5 +1,6 @@
 #include "optimize/option_reading.h"
 
+#include <algorithm>
 #include <sstream>
 
 #include "optimize/checkpoint_io.h"
@@ -57,6 +58,13 @@ std::string choice(const Config& c, const std::string& key, const std::string& f
         list += (list.empty() ? "" : ", ") + s;
     }
     c[key].fail("must be one of " + list + ", found '" + v + "'");
+}
+
+void requireMuscle(const Config& at, const std::string& name, const std::vector<std::string>& muscles) {
+    if (std::find(muscles.begin(), muscles.end(), name) != muscles.end()) return;
+    std::string list;
+    for (const auto& m : muscles) list += (list.empty() ? "" : ", ") + m;
+    at.fail("the model has no muscle '" + name + "' (muscles: " + list + ")");
 }
 
 }  // namespace stride::option

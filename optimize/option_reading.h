@@ -19,5 +19,8 @@ std::vector<double> positiveNumbers(const Config& c, const std::string& key,
 // One of `choices`.
 std::string choice(const Config& c, const std::string& key, const std::string& fallback,
                    const std::vector<std::string>& choices);
+// `name` is one of the model's muscles; else fails at `at` (the node that
+// names it), listing them.
+void requireMuscle(const Config& at, const std::string& name, const std::vector<std::string>& muscles);
 
 }  // namespace stride::option

@@ -568,6 +568,39 @@ TEST(ExperimentFile, StartExcitationScaleScalesAndClampsEveryNode) {
     std::filesystem::remove_all(dir);
 }
 
+// Every key that names muscles (the variables' `muscles:`, a model change's
+// `muscles:`, start_excitation_scale's map) rejects a name the model does not
+// have at the node that names it, and lists the model's muscles.
+TEST(ExperimentFile, AnUnknownMuscleNameIsReportedAtItsNodeWithTheModelsMuscles) {
+    const std::string dir = makeTempDir("obj");
+    const Solution s = Solution::loadFile(fixtureSolutionPath());
+    const std::string tail = "cost:\n  - {type: MinAct, scale: 1}\noptimizer: {type: cmaes}\n";
+    auto errorOf = [&](const std::string& head, const std::string& variables) -> InputError {
+        try {
+            experimentFromFixture(dir, s, head + "variables:\n  excitations: " + variables + "\n" + tail);
+        } catch (const InputError& e) {
+            return e;
+        }
+        ADD_FAILURE() << head << variables << " was accepted";
+        return InputError("", 0, "", "");
+    };
+    const std::vector<InputError> errors = {
+        errorOf("", "{muscles: [VAS, SOLEUS]}"),
+        errorOf("model_changes:\n  - {muscles: [SOLEUS], set: {pcsa: 3}}\n", "{muscles: [VAS]}"),
+        errorOf("start_excitation_scale: {SOLEUS: 0.5}\n", "{muscles: [VAS]}")};
+    const std::vector<std::string> keys = {"variables.excitations.muscles[1]", "model_changes[0].muscles[0]",
+                                           "start_excitation_scale.SOLEUS"};
+    for (std::size_t i = 0; i < errors.size(); ++i) {
+        const std::string what = errors[i].what();
+        EXPECT_EQ(errors[i].key(), keys[i]) << what;
+        EXPECT_GT(errors[i].line(), 0) << what;
+        EXPECT_NE(what.find("no muscle 'SOLEUS'"), std::string::npos) << what;
+        EXPECT_NE(what.find("ILP"), std::string::npos) << what;  // the model's muscles are listed
+        EXPECT_NE(what.find("GAS"), std::string::npos) << what;
+    }
+    std::filesystem::remove_all(dir);
+}
+
 TEST(RunnerEvaluator, FailuresRankByHowEarlyTheyFailed) {
     const std::string dir = makeTempDir("obj");
     Solution s = Solution::loadFile(fixtureSolutionPath());
