@@ -1,6 +1,8 @@
 # Study 2, step 4 (beyond the dissertation): remove one muscle property at a
 # time, and a torque-driven runner, each re-optimized for maximum speed from
-# the nominal sprint (results/sprint/best.yaml). Every variant is a model
+# the nominal sprint (results/sprint/best.yaml), with the sweeps' problem
+# (sweeps.yaml: the nominal's cost terms and scales, the initial forward speed
+# free in 4 .. 9 m/s). Every variant is a model
 # option (model.md 6 / musclemodel/hill_physics.h):
 #   no_fv                   force_velocity: false   F_CE = a Fo F_iso at any CC velocity
 #   no_activation_dynamics  activation_dynamics: false   a = u
@@ -32,10 +34,10 @@ variables:
   mtp_stiffness: [0, 300]
   stride_duration: [0.4274, 0.5376]
 cost:
-  - {type: MaxSpeed, weight: 1, scale: initial}
-  - {type: GrfImpulse, weight: 1, scale: 0.05}
+  - {type: MaxSpeed, weight: 1, scale: 2.9215}          # the nominal sprint's scales (its start's values), not this start's
+  - {type: GrfImpulse, weight: 1, scale: 0.05, tolerance: 0.03}   # as sprint.yaml: up to 3 % is free
   - {type: Periodicity, weight: 2, scale: 1, angle_tolerance_deg: 2, velocity_tolerance_deg_per_s: 15}   # as study 1 (sprint.yaml says why)
-  - {type: PassiveMoments, weight: 0.01, scale: initial}
+  - {type: PassiveMoments, weight: 0.01, scale: 95.48}
 bound_rule: {variable: trunk_velocity.x, threshold: 0.98, sd: 0.6, widen_sd: 1, max_repeats: 3}
 optimizer: {type: cmaes, sigma0: 0.03}
 budget: {evaluations: 1000000, wall_seconds: 3500}

@@ -14,8 +14,12 @@
 # - C_ecc: the eccentric plateau, ecc_plateau.
 #
 # The problem is the nominal sprint's (sprint.yaml: 200 variables, the same
-# cost terms and rule), except that the initial forward speed may range
-# further (4 .. 9 m/s): a slower muscle must be free to give a slower sprint.
+# cost terms, tolerances and rule), except that the initial forward speed may
+# range further (4 .. 9 m/s): a slower muscle must be free to give a slower
+# sprint. The scales of MaxSpeed and PassiveMoments are the nominal run's
+# numbers (its start's speed, 2.9215 m/s, and passive-moment integral, 95.48),
+# not "initial": from the sprint, "initial" would halve the speed term's weight
+# against the penalties and change the problem.
 name: sprint_sweeps
 start: results/sprint/best.yaml
 model_changes:
@@ -29,10 +33,10 @@ variables:
   mtp_stiffness: [0, 300]
   stride_duration: [0.4274, 0.5376]
 cost:
-  - {type: MaxSpeed, weight: 1, scale: initial}
-  - {type: GrfImpulse, weight: 1, scale: 0.05}
+  - {type: MaxSpeed, weight: 1, scale: 2.9215}          # the nominal sprint's scales (its start's values), not this start's
+  - {type: GrfImpulse, weight: 1, scale: 0.05, tolerance: 0.03}   # as sprint.yaml: up to 3 % is free
   - {type: Periodicity, weight: 2, scale: 1, angle_tolerance_deg: 2, velocity_tolerance_deg_per_s: 15}   # as study 1 (sprint.yaml says why)
-  - {type: PassiveMoments, weight: 0.01, scale: initial}
+  - {type: PassiveMoments, weight: 0.01, scale: 95.48}
 bound_rule: {variable: trunk_velocity.x, threshold: 0.98, sd: 0.6, widen_sd: 1, max_repeats: 3}
 optimizer: {type: cmaes, sigma0: 0.03}
 budget: {evaluations: 1000000, wall_seconds: 3500}
