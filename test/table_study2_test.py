@@ -37,11 +37,17 @@ class Table(unittest.TestCase):
             text = f.read()
         cls.v0, cls.f0 = value(text, "speed_m_per_s"), value(text, "stride_frequency_hz")
         cls.stance = value(text, "stance_fraction")
+        attempt = re.search(r"\{folder: attempt_0, lower: (\S+), upper: (\S+), optimum: (\S+),", text)
+        cls.lower, cls.upper, cls.vx = (float(g) for g in attempt.groups())
+        assert cls.vx - cls.lower < 1e-3, "the committed sprint no longer starts on its lower bound"
         for name, speed, freq in (("nominal", cls.v0, cls.f0), ("faster", 1.1 * cls.v0, 2 * cls.f0)):
             d = os.path.join(cls.tmp, name)
             os.makedirs(d)
             t = re.sub(r"^speed_m_per_s: \S+", "speed_m_per_s: %r" % speed, text, flags=re.M)
             t = re.sub(r"^stride_frequency_hz: \S+", "stride_frequency_hz: %r" % freq, t, flags=re.M)
+            if name == "faster":  # off the bound
+                t = t.replace(attempt.group(0), attempt.group(0).replace("optimum: " + attempt.group(3),
+                                                                         "optimum: %r" % (cls.vx + 0.5)))
             with open(os.path.join(d, "summary.yaml"), "w") as f:
                 f.write(t)
 
@@ -69,8 +75,11 @@ class Table(unittest.TestCase):
         self.assertEqual(faster[1], "%.3f" % (1.1 * self.v0))
         self.assertEqual(faster[2], "+10.0 %")
         # stance in ms = stance fraction x stride duration (1 / frequency)
-        self.assertTrue(nominal[5].startswith("%.0f (" % (1000 * self.stance / self.f0)), nominal[5])
-        self.assertTrue(faster[5].startswith("%.0f (" % (500 * self.stance / self.f0)), faster[5])
+        self.assertTrue(nominal[6].startswith("%.0f (" % (1000 * self.stance / self.f0)), nominal[6])
+        self.assertTrue(faster[6].startswith("%.0f (" % (500 * self.stance / self.f0)), faster[6])
+        # the initial forward speed: the bound rule's final optimum, on its lower bound here
+        self.assertEqual(nominal[3], "%.2f in [%g, %g] (lower bound)" % (self.vx, self.lower, self.upper))
+        self.assertEqual(faster[3], "%.2f in [%g, %g]" % (self.vx + 0.5, self.lower, self.upper))
 
     def test_the_nominal_can_be_any_run(self):
         rc, text, _ = self.run_table("--nominal", "faster", "nominal=" + os.path.join(self.tmp, "nominal"),

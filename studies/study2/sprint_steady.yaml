@@ -1,17 +1,16 @@
-# Study 2, a probe (not the study's nominal sprint): does the model have a
-# steady sprint at the human 5.8-7.0 m/s? The nominal sprint
-# (results/sprint, 55 min) ended at 5.51 m/s with its initial forward speed on
-# the bound's lower edge (5.80 m/s), its initial vertical speed on its upper
-# edge (0) and its stride duration at 0.535 s of the 0.5376 s allowed, braking
-# 1.59 times what it propels (eps_grf 0.59): the bound forces a start faster
-# than the step can keep. Here the same problem from that result, with the
-# initial forward speed's lower bound at 5.0 m/s: if the optimum stays under
-# 5.8 m/s with the impulses balanced, the 5.8 m/s bar is beyond this model
-# (with these bounds on stride duration and posture), not the optimizer's
-# budget. sigma0 0.02: the start is a periodic sprint. 45 min on 2 threads.
-# Not run yet: a first start (3.5 min, 8,800 evaluations) was stopped to give
-# its cores to study 1 and 3. In that time no sample beat the start: the best
-# candidate cost 17.8, the start about 10 (speed -1, eps_grf's excess 11).
+# Study 2, a probe (not the study's nominal sprint): how fast can the model
+# run steadily? The nominal sprint (results/sprint, 58 min) ended at 5.51 m/s
+# with its initial forward speed on the bound's lower edge (5.80 m/s) and its
+# stride duration near its upper edge, braking 1.59 times what it propels
+# (eps_grf 0.59): the bound forces a start faster than the step can keep.
+# The first sweep runs (sweeps.yaml, 10 min each, initial speed free in
+# 4 .. 9 m/s) all went to 4.0 m/s and still braked more than they propelled.
+# Here the nominal problem from that result with the initial forward speed
+# free down to 3.0 m/s (study 1's steady running is 3.05-3.13 m/s), and the
+# nominal run's scales (as sweeps.yaml says why): where the optimum balances
+# the impulses is the model's fastest steady run under these bounds on stride
+# duration and posture. sigma0 0.02: the start is a periodic sprint. At most
+# 3500 s.
 name: sprint_steady
 start: results/sprint/best.yaml
 model_changes:
@@ -26,19 +25,19 @@ variables:
   # Angular speeds [deg/s]: the half-widths of study 1 (the reference has no
   # speed SD), widened for the faster limbs of a sprint.
   initial_speeds: {trunk: 60, hip_r: 120, knee_r: 250, ankle_r: 250, hip_l: 200, knee_l: 400, ankle_l: 250}
-  trunk_velocity: {x: [5.0, 7.0], y: [-0.8, 0.0]}   # x: lower bound 5.0, not 5.8 (see above)
+  trunk_velocity: {x: [3.0, 7.0], y: [-0.8, 0.0]}   # x: lower bound 3.0, not 5.8 (see above)
   arm_swing: {amplitude_bw: [0, 0.25], phase: [0, 6.2832]}
   mtp_stiffness: [0, 300]
   stride_duration: [0.4274, 0.5376]                  # 1/(2.10 + 0.24) .. 1/(2.10 - 0.24) s
 cost:
-  - {type: MaxSpeed, weight: 1, scale: initial}
+  - {type: MaxSpeed, weight: 1, scale: 2.9215}   # the nominal run's scales (sweeps.yaml)
   # eps_grf: an imbalance of 5 % costs as much as the start's speed term; up
   # to 3 % is free, as in study 1 (a band, not an equality: ../study1/mincot.yaml).
   - {type: GrfImpulse, weight: 1, scale: 0.05, tolerance: 0.03}
   - {type: Periodicity, weight: 2, scale: 1, angle_tolerance_deg: 2, velocity_tolerance_deg_per_s: 15}   # as study 1 (sprint.yaml says why)
-  - {type: PassiveMoments, weight: 0.01, scale: initial}
+  - {type: PassiveMoments, weight: 0.01, scale: 95.48}
 bound_rule: {variable: trunk_velocity.x, threshold: 0.98, sd: 0.6, widen_sd: 1, max_repeats: 3}
 optimizer: {type: cmaes, sigma0: 0.02}
-budget: {evaluations: 1000000, wall_seconds: 2700}
+budget: {evaluations: 1000000, wall_seconds: 3500}
 seed: 41
 checkpoint: {every_seconds: 60}

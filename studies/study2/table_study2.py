@@ -6,7 +6,8 @@ usage:
       [--nominal NAME] NAME=DIR [NAME=DIR ...]
 
 One row per run, in the order given: speed, its change against the nominal run
-(--nominal, default the first NAME), stride length and frequency, stance (ms and
+(--nominal, default the first NAME), the initial forward speed (a decision variable,
+marked when it sits on a bound), stride length and frequency, stance (ms and
 % of the stride), flight, CoT, peak vertical GRF, horizontal impulse imbalance,
 periodicity, simulation status, and the optimization (evaluations, minutes,
 stop reason). A sweep's folder holds its final attempt's results (summary.yaml's
@@ -26,7 +27,8 @@ sys.path.insert(0, os.path.join(HERE, ".."))
 import plot_study as ps  # noqa: E402  (its YAML reader and README blocks)
 
 BEGIN, END = "<!-- study2-table:begin -->", "<!-- study2-table:end -->"
-HEADER = ("| run | speed [m/s] | vs nominal | stride length [m] | stride frequency [Hz] | stance [ms] (%) | "
+HEADER = ("| run | speed [m/s] | vs nominal | initial forward speed [m/s] | stride length [m] | "
+          "stride frequency [Hz] | stance [ms] (%) | "
           "flight [%] | CoT [J/(m kg)] | peak vGRF [BW] | impulse imbalance | periodic | status | "
           "optimization |")
 
@@ -50,6 +52,23 @@ class Run:
         return ps.number(self.summary, key, self.path)
 
 
+def initial_speed(run):
+    """The bound rule's final attempt: its optimum of the initial forward speed, marked
+    when it sits on a bound (within 0.5 % of the bounds' range)."""
+    rule = run.summary.get("bound_rule") or {}
+    attempts = rule.get("attempts") or []
+    if not attempts:
+        return "-"
+    final = [a for a in attempts if a.get("folder") == rule.get("final")] or attempts[-1:]
+    a = final[0]
+    lo, hi, x = (ps.number(a, k, run.path) for k in ("lower", "upper", "optimum"))
+    if not all(math.isfinite(v) for v in (lo, hi, x)):
+        return "-"
+    edge = 0.005 * (hi - lo)
+    mark = " (lower bound)" if x - lo <= edge else " (upper bound)" if hi - x <= edge else ""
+    return "%s in [%g, %g]%s" % (fmt(x, 2), lo, hi, mark)
+
+
 def row(run, nominal_speed):
     v = run.value("speed_m_per_s")
     f = run.value("stride_frequency_hz")
@@ -64,7 +83,7 @@ def row(run, nominal_speed):
                                                        opt.get("stop_reason", "?"))
     else:
         optimization = "-"
-    cells = [run.name, fmt(v, 3), change, fmt(run.value("stride_length_m"), 3), fmt(f, 3),
+    cells = [run.name, fmt(v, 3), change, initial_speed(run), fmt(run.value("stride_length_m"), 3), fmt(f, 3),
              "%s (%s)" % (fmt(1000 * stance / f if f else float("nan"), 0), fmt(100 * stance, 1)),
              fmt(100 * run.value("flight_fraction"), 1), fmt(run.value("cot_j_per_m_kg"), 2),
              fmt(run.value("peak_vgrf_bw"), 2), fmt(run.optional("criteria.grf_impulse_imbalance"), 3),
