@@ -37,6 +37,7 @@ add_library(stride_optimize
   objectives/min_stress.cpp
   objectives/max_speed.cpp
   objectives/periodicity.cpp
+  objectives/vertical_periodicity.cpp
   objectives/passive_moments.cpp
   objectives/grf_impulse.cpp
   objectives/target_speed.cpp

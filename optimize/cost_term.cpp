@@ -57,6 +57,7 @@ void registerMinAct();
 void registerMinStress();
 void registerMaxSpeed();
 void registerPeriodicity();
+void registerVerticalPeriodicity();
 void registerPassiveMoments();
 void registerGrfImpulse();
 void registerTargetSpeed();
@@ -71,6 +72,7 @@ void registerBuiltinCostTerms() {
         registerMinStress();
         registerMaxSpeed();
         registerPeriodicity();
+        registerVerticalPeriodicity();
         registerPassiveMoments();
         registerGrfImpulse();
         registerTargetSpeed();

@@ -67,6 +67,9 @@ Measures computeMeasures(const RunnerModel& model, const StepResult& step, doubl
     const double tStep = fullStride ? tf / 2 : tf;
     const double dxStep = fullStride ? dx / 2 : dx;
 
+    m.comVyChange = S.back().comVy - S.front().comVy;
+    m.comHeightChange = S.back().comY - S.front().comY;
+
     const auto kin = an::strideKinematics(dxStep, tStep);
     m.speed = kin.speed_m_s;
     m.strideLength = kin.stride_length_m;
@@ -284,6 +287,8 @@ std::string summaryYaml(const Measures& m) {
     o << "knee_rom_swing_deg: " << num(m.kneeRomSwingDeg) << "\n";
     o << "external_work_j_per_m_kg: " << num(m.externalWorkJPerMKg) << "\n";
     o << "com_vertical_excursion_m: " << num(m.comExcursionM) << "\n";
+    o << "com_vertical_velocity_change_m_per_s: " << num(m.comVyChange) << "\n";
+    o << "com_height_change_m: " << num(m.comHeightChange) << "\n";
     o << "peak_knee_contact_bw: " << num(m.peakKneeContactBW) << "\n";
     o << "periodicity:\n";
     o << "  ok: " << (m.periodicity.result.ok ? "true" : "false") << "\n";

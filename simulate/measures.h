@@ -40,6 +40,10 @@ struct Measures {
     double kneeFlexionStanceMaxDeg = analysis::kNaN;
     double kneeRomStanceDeg = analysis::kNaN, kneeRomSwingDeg = analysis::kNaN;
     double externalWorkJPerMKg = analysis::kNaN, comExcursionM = analysis::kNaN;
+    // CoM vertical velocity and height, end of the simulated interval minus its
+    // start: zero for a steady gait. The segment periodicity (angles and angular
+    // velocities) does not see them.
+    double comVyChange = analysis::kNaN, comHeightChange = analysis::kNaN;  // [m/s], [m]
     double peakKneeContactBW = analysis::kNaN;
     SegmentPeriodicity periodicity;
     double passiveMomentIntegral = 0;   // sum over joints of integral M^2 dt over the step [N^2 m^2 s]

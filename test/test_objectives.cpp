@@ -304,6 +304,23 @@ TEST(CostTerms, PeriodicityCountsOnlySegmentsOutsideTheTolerance) {
     EXPECT_TRUE(std::isnan(term("{type: Periodicity}")->value(c.ctx())));
 }
 
+// Vertical periodicity: (|dvy| - tolerance)^2 beyond the tolerance (0.05 m/s
+// by default), zero within it, in either direction.
+TEST(CostTerms, VerticalPeriodicityCountsOnlyTheChangeBeyondItsTolerance) {
+    Context c;
+    c.measures.comVyChange = -0.35;
+    EXPECT_NEAR(term("{type: VerticalPeriodicity}")->value(c.ctx()), 0.3 * 0.3, 1e-12);
+    EXPECT_NEAR(term("{type: VerticalPeriodicity, tolerance_m_per_s: 0.1}")->value(c.ctx()), 0.25 * 0.25, 1e-12);
+    EXPECT_EQ(term("{type: VerticalPeriodicity, tolerance_m_per_s: 0.4}")->value(c.ctx()), 0.0);
+    c.measures.comVyChange = 0.35;  // rising as much costs the same
+    EXPECT_NEAR(term("{type: VerticalPeriodicity}")->value(c.ctx()), 0.3 * 0.3, 1e-12);
+    EXPECT_FALSE(term("{type: VerticalPeriodicity}")->scaleFromInitial());
+    c.measures.comVyChange = std::nan("");
+    EXPECT_TRUE(std::isnan(term("{type: VerticalPeriodicity}")->value(c.ctx())));
+    EXPECT_THROW(term("{type: VerticalPeriodicity, tolerance_m_per_s: -1}"), InputError);
+    EXPECT_THROW(term("{type: VerticalPeriodicity, tolerance: 0.1}"), InputError);
+}
+
 TEST(CostTerms, PassiveMomentsAndGrfImpulseReadTheirPenalties) {
     Context c;
     c.measures.passiveMomentIntegral = 12.5;

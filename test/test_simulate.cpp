@@ -325,6 +325,38 @@ TEST(Simulate, SameSolutionTwiceGivesByteIdenticalFiles) {
     for (const auto& d : dirs) std::filesystem::remove_all(d);
 }
 
+// Newton's second law for the whole body, vertically: the CoM's vertical
+// velocity changes by the ground's vertical impulse minus gravity's, over the
+// body mass (every other force is internal; the arm-swing force is set to 0).
+// The impulse is the trapezoid rule over the 1 ms samples of RK-Merson (its
+// samples are states at their times; the default integrator's are
+// interpolated between 2 ms steps, 0.03 m/s off here), 0.002 m/s off of the
+// fixture's 0.96 m/s change.
+TEST(StepMeasures, CoMVerticalVelocityChangeIsTheNetVerticalImpulseOverTheMass) {
+    Solution s = Solution::loadFile(fixtureSolutionPath());
+    s.armAmplitudeBW = 0;
+    SimulateOptions o;  // samples at their own times (not interpolated between larger steps)
+    o.integrator = "rk_merson";
+    o.accuracy = 1e-6;
+    const SimulationRun run = simulateSolution(s, o, Detail::Cost);
+    ASSERT_EQ(run.step.status, StepStatus::Ok) << run.step.reason;
+    const auto& S = run.step.samples;
+    auto fy = [](const Sample& x) {
+        double f = 0;
+        for (const auto& v : x.footForce) f += v[1];
+        return f;
+    };
+    double impulse = 0;
+    for (std::size_t k = 1; k < S.size(); ++k) impulse += 0.5 * (fy(S[k - 1]) + fy(S[k])) * (S[k].t - S[k - 1].t);
+    ASSERT_GT(impulse, 0);  // the step has a stance
+    const double mass = run.model->bodyMass(), g = run.model->bodyWeight() / mass;
+    const double expected = impulse / mass - g * (S.back().t - S.front().t);
+    EXPECT_NEAR(run.measures.comVyChange, expected, 0.01);  // measured: 0.002
+    EXPECT_DOUBLE_EQ(run.measures.comVyChange, S.back().comVy - S.front().comVy);
+    EXPECT_DOUBLE_EQ(run.measures.comHeightChange, S.back().comY - S.front().comY);
+    EXPECT_GT(std::fabs(run.measures.comVyChange), 0.02);  // a change the law had to account for
+}
+
 // ------------------------------------------------------------ computeMeasures on synthetic steps
 
 namespace {
