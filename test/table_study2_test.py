@@ -36,6 +36,12 @@ class Table(unittest.TestCase):
         with open(SPRINT) as f:
             text = f.read()
         cls.v0, cls.f0 = value(text, "speed_m_per_s"), value(text, "stride_frequency_hz")
+        with open(os.path.join(os.path.dirname(SPRINT), "outputs.sto")) as f:
+            lines = f.read().splitlines()
+        header = lines.index("endheader") + 1
+        col = lines[header].split("\t").index("com_vy")
+        rows = [l.split("\t") for l in lines[header + 1:] if l.strip()]
+        cls.sto_vy_change = float(rows[-1][col]) - float(rows[0][col])
         cls.stance = value(text, "stance_fraction")
         attempt = re.search(r"\{folder: attempt_0, lower: (\S+), upper: (\S+), optimum: (\S+),", text)
         cls.lower, cls.upper, cls.vx = (float(g) for g in attempt.groups())
@@ -48,6 +54,10 @@ class Table(unittest.TestCase):
             if name == "faster":  # off the bound
                 t = t.replace(attempt.group(0), attempt.group(0).replace("optimum: " + attempt.group(3),
                                                                          "optimum: %r" % (cls.vx + 0.5)))
+            if name == "faster":  # the key of newer summaries
+                t = t.replace("\nperiodicity:", "\ncom_vertical_velocity_change_m_per_s: -0.25\nperiodicity:", 1)
+            else:  # an older summary: from outputs.sto
+                shutil.copy(os.path.join(os.path.dirname(SPRINT), "outputs.sto"), d)
             with open(os.path.join(d, "summary.yaml"), "w") as f:
                 f.write(t)
 
@@ -80,6 +90,9 @@ class Table(unittest.TestCase):
         # the initial forward speed: the bound rule's final optimum, on its lower bound here
         self.assertEqual(nominal[3], "%.2f in [%g, %g] (lower bound)" % (self.vx, self.lower, self.upper))
         self.assertEqual(faster[3], "%.2f in [%g, %g]" % (self.vx + 0.5, self.lower, self.upper))
+        # the CoM's vertical velocity change: the summary's key, else outputs.sto's last minus first com_vy
+        self.assertEqual(faster[11], "-0.25")
+        self.assertEqual(nominal[11], "%+.2f" % self.sto_vy_change)
 
     def test_the_nominal_can_be_any_run(self):
         rc, text, _ = self.run_table("--nominal", "faster", "nominal=" + os.path.join(self.tmp, "nominal"),

@@ -9,7 +9,8 @@ One row per run, in the order given: speed, its change against the nominal run
 (--nominal, default the first NAME), the initial forward speed (a decision variable,
 marked when it sits on a bound), stride length and frequency, stance (ms and
 % of the stride), flight, CoT, peak vertical GRF, horizontal impulse imbalance,
-periodicity, simulation status, and the optimization (evaluations, minutes,
+the CoM's vertical velocity change over the step (0 for a steady gait; the
+segment periodicity does not see it), periodicity, simulation status, and the optimization (evaluations, minutes,
 stop reason). A sweep's folder holds its final attempt's results (summary.yaml's
 bound_rule says which attempt). With --readme the table replaces the text between
 the lines '<!-- study2-table:begin -->' and '<!-- study2-table:end -->' of that
@@ -29,7 +30,8 @@ import plot_study as ps  # noqa: E402  (its YAML reader and README blocks)
 BEGIN, END = "<!-- study2-table:begin -->", "<!-- study2-table:end -->"
 HEADER = ("| run | speed [m/s] | vs nominal | initial forward speed [m/s] | stride length [m] | "
           "stride frequency [Hz] | stance [ms] (%) | "
-          "flight [%] | CoT [J/(m kg)] | peak vGRF [BW] | impulse imbalance | periodic | status | "
+          "flight [%] | CoT [J/(m kg)] | peak vGRF [BW] | impulse imbalance | CoM vy change [m/s] | periodic | "
+          "status | "
           "optimization |")
 
 
@@ -69,6 +71,19 @@ def initial_speed(run):
     return "%s in [%g, %g]%s" % (fmt(x, 2), lo, hi, mark)
 
 
+def vertical_velocity_change(run):
+    """The CoM's vertical velocity at the end of the step minus its start: summary.yaml's
+    key, or (for summaries written before it) the first and last rows of outputs.sto."""
+    v = run.optional("com_vertical_velocity_change_m_per_s")
+    if math.isfinite(v):
+        return v
+    sto = os.path.join(run.dir, "outputs.sto")
+    if not os.path.isfile(sto):
+        return float("nan")
+    vy = ps.read_sto(sto)["com_vy"]
+    return float(vy[-1] - vy[0]) if len(vy) > 1 else float("nan")
+
+
 def row(run, nominal_speed):
     v = run.value("speed_m_per_s")
     f = run.value("stride_frequency_hz")
@@ -87,6 +102,7 @@ def row(run, nominal_speed):
              "%s (%s)" % (fmt(1000 * stance / f if f else float("nan"), 0), fmt(100 * stance, 1)),
              fmt(100 * run.value("flight_fraction"), 1), fmt(run.value("cot_j_per_m_kg"), 2),
              fmt(run.value("peak_vgrf_bw"), 2), fmt(run.optional("criteria.grf_impulse_imbalance"), 3),
+             "%+.2f" % vertical_velocity_change(run) if math.isfinite(vertical_velocity_change(run)) else "-",
              periodic, str(run.summary.get("status", "?")), optimization]
     return "| " + " | ".join(cells) + " |"
 
