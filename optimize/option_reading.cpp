@@ -7,6 +7,14 @@
 
 namespace stride::option {
 
+namespace {
+std::string joined(const std::vector<std::string>& items) {
+    std::string out;
+    for (const auto& s : items) out += (out.empty() ? "" : ", ") + s;
+    return out;
+}
+}  // namespace
+
 long integerAtLeast(const Config& c, const std::string& key, long fallback, long minimum) {
     if (!c.has(key)) return fallback;
     const long v = c.integer(key);
@@ -52,19 +60,13 @@ std::string choice(const Config& c, const std::string& key, const std::string& f
                    const std::vector<std::string>& choices) {
     if (!c.has(key)) return fallback;
     const std::string v = c.string(key);
-    std::string list;
-    for (const auto& s : choices) {
-        if (s == v) return v;
-        list += (list.empty() ? "" : ", ") + s;
-    }
-    c[key].fail("must be one of " + list + ", found '" + v + "'");
+    if (std::find(choices.begin(), choices.end(), v) != choices.end()) return v;
+    c[key].fail("must be one of " + joined(choices) + ", found '" + v + "'");
 }
 
 void requireMuscle(const Config& at, const std::string& name, const std::vector<std::string>& muscles) {
     if (std::find(muscles.begin(), muscles.end(), name) != muscles.end()) return;
-    std::string list;
-    for (const auto& m : muscles) list += (list.empty() ? "" : ", ") + m;
-    at.fail("the model has no muscle '" + name + "' (muscles: " + list + ")");
+    at.fail("the model has no muscle '" + name + "' (muscles: " + joined(muscles) + ")");
 }
 
 }  // namespace stride::option

@@ -88,6 +88,7 @@ def row(run, nominal_speed):
     v = run.value("speed_m_per_s")
     f = run.value("stride_frequency_hz")
     stance = run.value("stance_fraction")
+    dvy = vertical_velocity_change(run)  # (reads outputs.sto for older summaries: once)
     change = "%+.1f %%" % (100 * (v - nominal_speed) / nominal_speed) if nominal_speed else "-"
     per = run.summary.get("periodicity") or {}
     periodic = "yes" if per.get("ok") is True else "no"
@@ -102,7 +103,7 @@ def row(run, nominal_speed):
              "%s (%s)" % (fmt(1000 * stance / f if f else float("nan"), 0), fmt(100 * stance, 1)),
              fmt(100 * run.value("flight_fraction"), 1), fmt(run.value("cot_j_per_m_kg"), 2),
              fmt(run.value("peak_vgrf_bw"), 2), fmt(run.optional("criteria.grf_impulse_imbalance"), 3),
-             "%+.2f" % vertical_velocity_change(run) if math.isfinite(vertical_velocity_change(run)) else "-",
+             "%+.2f" % dvy if math.isfinite(dvy) else "-",
              periodic, str(run.summary.get("status", "?")), optimization]
     return "| " + " | ".join(cells) + " |"
 
