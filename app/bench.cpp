@@ -116,8 +116,10 @@ int benchCommand(const std::vector<std::string>& args) {
     int repeat = 5;
     bool json = false;
     double referenceAccuracy = 1e-8;
-    int threadRuns = 20;
-    int threadRounds = 7;
+    // Rounds of about 2 s: with 20 runs (0.2 s) one round's ratio ranged 1.4-2.5
+    // on this 2-vCPU host, whose speed moves by 20 % within seconds.
+    int threadRuns = 150;
+    int threadRounds = 9;
     stride::SimulateOptions fastOptions;  // empty and 0: the model file's
     for (std::size_t i = 0; i < args.size(); ++i) {
         const std::string& a = args[i];

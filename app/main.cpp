@@ -34,7 +34,8 @@ const char* kUsage =
     "  stride optimize EXPERIMENT.yaml -o DIR optimize the controls of an experiment;\n"
     "        [--threads N] [--resume]       writes best.yaml, history.csv, checkpoint and\n"
     "        [--budget EVALS] [--seconds S] the simulation of the best solution; under\n"
-    "        [--rank-timeout S]             mpirun or srun, over MPI ranks (docs/cluster.md)\n"
+    "        [--rank-timeout S]             mpirun or srun, over MPI ranks (docs/cluster.md);\n"
+    "        [--variants NAME,NAME...]      a sweep's named variants only\n"
     "  stride bench [SOLUTION.yaml] [--json] simulation speed against the RK-Merson\n"
     "        [--repeat N]                   baseline, accuracy against a 1e-8 reference,\n"
     "        [--thread-rounds N]            two threads against one (median of N rounds)\n"
@@ -136,14 +137,19 @@ int optimize(const std::vector<std::string>& args) {
         else if (a == "--budget") o.maxEvaluations = static_cast<std::int64_t>(numberOption(args, i, true, 0, 1e15));
         else if (a == "--seconds") o.maxSeconds = numberOption(args, i, false, 1e-3, 1e9);
         else if (a == "--quiet") o.quiet = true;
-        else if (a == "--rank-timeout") o.rankTimeout = std::stod(optionValue(args, i));
+        else if (a == "--variants") {
+            std::stringstream names(optionValue(args, i));
+            for (std::string n; std::getline(names, n, ',');)
+                if (!n.empty()) o.variants.push_back(n);
+        } else if (a == "--rank-timeout") o.rankTimeout = std::stod(optionValue(args, i));
         else if (!a.empty() && a[0] == '-') throw stride::InputError("", 0, a, "unknown option");
         else if (o.experimentFile.empty()) o.experimentFile = a;
         else throw stride::InputError("", 0, a, "unexpected argument");
     }
     if (o.experimentFile.empty() || o.outDir.empty()) {
         std::cerr << "usage: stride optimize EXPERIMENT.yaml -o DIR [--threads N] [--resume]\n"
-                     "                       [--budget EVALUATIONS] [--seconds S] [--rank-timeout S] [--quiet]\n";
+                     "                       [--budget EVALUATIONS] [--seconds S] [--rank-timeout S] [--quiet]\n"
+                     "                       [--variants NAME,NAME...]\n";
         return 2;
     }
     return stride::runOptimizeJob(o);

@@ -1,5 +1,6 @@
 #include "optimize/optimize_job.h"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -108,11 +109,25 @@ std::vector<JobPart> loadJobParts(const OptimizeJobOptions& o) {
     const std::vector<SweepVariant> variants = readSweep(Config::loadFile(o.experimentFile));
     std::vector<JobPart> parts;
     if (variants.empty()) {
+        if (!o.variants.empty())
+            throw InputError(o.experimentFile, 0, "--variants", "the experiment has no sweep");
         parts.push_back({Experiment::loadFile(o.experimentFile), o.outDir});
         return parts;
     }
-    for (const auto& v : variants)
+    // --variants picks some (a sweep shared between processes or sessions);
+    // every name must be one of the file's, checked before any run starts.
+    for (const std::string& name : o.variants)
+        if (std::none_of(variants.begin(), variants.end(), [&](const SweepVariant& v) { return v.name == name; })) {
+            std::string names;
+            for (const auto& v : variants) names += (names.empty() ? "" : ", ") + v.name;
+            throw InputError(o.experimentFile, 0, "--variants",
+                             "the sweep has no variant '" + name + "' (it has " + names + ")");
+        }
+    for (const auto& v : variants) {
+        if (!o.variants.empty() && std::find(o.variants.begin(), o.variants.end(), v.name) == o.variants.end())
+            continue;
         parts.push_back({Experiment::loadFile(o.experimentFile, &v), o.outDir + "/" + v.name});
+    }
     return parts;
 }
 

@@ -27,6 +27,8 @@ struct OptimizeJobOptions {
     // 0: 60 s plus 10 times the model's CPU-time cap per simulation.
     double rankTimeout = 0;
     bool quiet = false;
+    // A sweep's variants to run (file order kept); empty: all of them.
+    std::vector<std::string> variants;
 };
 
 // Returns the process exit status (0 done, 1 interrupted). Input errors throw

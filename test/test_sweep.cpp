@@ -120,6 +120,42 @@ TEST(Sweep, BadVariantsNameTheFileAndLine) {
     }
 }
 
+// --variants: only the named variants run, in the file's order, each into its
+// own folder; a name the sweep does not have stops the job before any run.
+TEST(Sweep, TheVariantsOptionPicksNamedVariantsAndRejectsUnknownNames) {
+    stride::OptimizeJobOptions o;
+    o.experimentFile = sourcePath(kSweep);
+    o.outDir = "/tmp/out";
+    EXPECT_EQ(stride::loadJobParts(o).size(), 2u);
+
+    o.variants = {"weak_vas"};
+    auto parts = stride::loadJobParts(o);
+    ASSERT_EQ(parts.size(), 1u);
+    EXPECT_EQ(parts[0].outDir, "/tmp/out/weak_vas");
+    EXPECT_EQ(parts[0].experiment.variant, "weak_vas");
+
+    o.variants = {"weak_vas", "vmax_x1.4"};  // the file's order, not the option's
+    parts = stride::loadJobParts(o);
+    ASSERT_EQ(parts.size(), 2u);
+    EXPECT_EQ(parts[0].experiment.variant, "vmax_x1.4");
+    EXPECT_EQ(parts[1].experiment.variant, "weak_vas");
+
+    o.variants = {"weak_vas", "vmax_12"};
+    try {
+        stride::loadJobParts(o);
+        FAIL() << "expected an InputError";
+    } catch (const stride::InputError& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("no variant 'vmax_12'"), std::string::npos) << what;
+        EXPECT_NE(what.find("vmax_x1.4, weak_vas"), std::string::npos) << what;
+        EXPECT_EQ(e.key(), "--variants");
+    }
+
+    o.experimentFile = sourcePath("test/data/tiny_experiment.yaml");
+    o.variants = {"weak_vas"};
+    EXPECT_THROW(stride::loadJobParts(o), stride::InputError);
+}
+
 TEST(Sweep, RankGroupsOnlyWhenOneOptimizationCannotUseTheRanks) {
     using stride::planRankGroups;
     // Fewer ranks than candidates per batch: all on one optimization at a time.
