@@ -283,6 +283,46 @@ def replace_block(path, begin, end, text):
         raise InputError("%s: cannot write (%s)" % (path, e.strerror))
 
 
+def write_table(text, readme, begin, end):
+    """A table script's output: text into readme's begin ... end block (returns [readme]),
+    or on stdout without a readme (returns [])."""
+    if readme:
+        replace_block(readme, begin, end, text)
+        return [readme]
+    sys.stdout.write(text if text.endswith("\n") else text + "\n")
+    return []
+
+
+class Summary:
+    """One run's summary.yaml, named as a table row (NAME=DIR)."""
+
+    def __init__(self, name, directory):
+        self.name, self.dir = name, directory
+        self.path = os.path.join(directory, "summary.yaml")
+        if not os.path.isfile(self.path):
+            raise InputError("%s: no summary.yaml (run '%s')" % (self.path, name))
+        self.summary = read_yaml(self.path)
+
+    def value(self, key, factor=1.0):
+        """The number at key (a 'a.b' path); a missing key is an InputError naming it."""
+        return factor * number(self.summary, key, self.path, KeyError)
+
+    def optional(self, key):
+        """The number at key, NaN when absent."""
+        return number(self.summary, key, self.path)
+
+
+def named_dirs(specs):
+    """NAME=DIR arguments as (name, dir) pairs."""
+    pairs = []
+    for spec in specs:
+        name, sep, directory = spec.partition("=")
+        if not sep or not name or not directory:
+            raise InputError("argument '%s': expected NAME=DIR" % spec)
+        pairs.append((name, directory))
+    return pairs
+
+
 # --------------------------------------------------------------------------- tables
 
 class Table:

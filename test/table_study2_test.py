@@ -112,6 +112,19 @@ class Table(unittest.TestCase):
         self.assertNotIn("old", text)
         self.assertIn("| nominal | %.3f |" % self.v0, text)
 
+    def test_a_named_block_is_replaced_and_the_default_block_kept(self):
+        readme = os.path.join(self.tmp, "README2.md")
+        second = table_study2.markers("steady")
+        with open(readme, "w") as f:
+            f.write("%s\nfirst\n%s\n%s\nsecond\n%s\n" % (table_study2.BEGIN, table_study2.END, second[0], second[1]))
+        rc, _, _ = self.run_table("--readme", readme, "--block", "steady", "nominal=" + os.path.join(self.tmp, "nominal"))
+        self.assertEqual(rc, 0)
+        with open(readme) as f:
+            text = f.read()
+        self.assertIn("first", text)
+        self.assertNotIn("second", text)
+        self.assertIn("| nominal | %.3f |" % self.v0, text.split(second[0])[1])
+
     def test_bad_input_names_the_file_or_argument_and_exits_2(self):
         rc, _, err = self.run_table("lost=" + os.path.join(self.tmp, "nowhere"))
         self.assertEqual(rc, 2)

@@ -3,7 +3,10 @@
 # instead of tracking_lowact. Why: minstress.yaml's optimum lands with a
 # 3.63 BW impact peak (bar 2.0-3.5 BW), and the peak grew as MinStress was
 # optimized further (3.26, 3.34, 3.63 BW); does a start that lands softly
-# lead to a softer MinStress optimum within the hour?
+# lead to a softer MinStress optimum within the hour? The start is an
+# optimum of MinCoT under the same penalties, periodic near its tolerances:
+# CMA-ES starts with a smaller step (sigma0 0.003) so that its first samples
+# stay inside them.
 # Budget: at most 1 hour of wall time (run here on 1 thread).
 name: minstress_mincot_start
 start: results/mincot/best.yaml
@@ -44,7 +47,7 @@ cost:
 # sigma0 0.01, not 0.03: from a periodic, steady start, samples at 0.03 break
 # periodicity and balance (first batch's best penalty ~100x the criterion), and
 # the runs from stage 4 spent their first 15 min restoring them.
-optimizer: {type: cmaes, sigma0: 0.01}
+optimizer: {type: cmaes, sigma0: 0.003}   # minstress.yaml's 0.01 found nothing better than this start in 17,000 evaluations
 budget: {evaluations: 1000000, wall_seconds: 3500}
 seed: 21
 checkpoint: {every_seconds: 60}

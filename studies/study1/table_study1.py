@@ -92,23 +92,15 @@ def main(argv):
     ap.add_argument("--readme")
     ap.add_argument("--reference-speed", type=float, default=3.5)
     a = ap.parse_args(argv)
-    runs = []
-    try:
-        for item in a.runs:
-            if "=" not in item:
-                raise ps.InputError("%s: expected NAME=DIR" % item)
-            name, d = item.split("=", 1)
-            path = os.path.join(d, "summary.yaml")
-            runs.append((name, path, ps.read_yaml(path)))
-        text = table(runs, a.reference_speed)
-        if a.readme:
-            ps.replace_block(a.readme, BEGIN, END, text)
-        else:
-            print(text)
-    except ps.InputError as e:
-        print("table_study1: %s" % e, file=sys.stderr)
-        return 2
-    return 0
+
+    def write():
+        runs = []
+        for name, d in ps.named_dirs(a.runs):
+            r = ps.Summary(name, d)
+            runs.append((name, r.path, r.summary))
+        return ps.write_table(table(runs, a.reference_speed), a.readme, BEGIN, END)
+
+    return ps.run_cli("table_study1", write)
 
 
 if __name__ == "__main__":

@@ -3,7 +3,7 @@
 
 usage:
   /usr/bin/python3 studies/study2/table_study2.py [--readme studies/study2/README.md]
-      [--nominal NAME] NAME=DIR [NAME=DIR ...]
+      [--block NAME] [--nominal NAME] NAME=DIR [NAME=DIR ...]
 
 One row per run, in the order given: speed, its change against the nominal run
 (--nominal, default the first NAME), the initial forward speed (a decision variable,
@@ -14,11 +14,11 @@ segment periodicity does not see it), periodicity, simulation status, and the op
 stop reason). A sweep's folder holds its final attempt's results (summary.yaml's
 bound_rule says which attempt). With --readme the table replaces the text between
 the lines '<!-- study2-table:begin -->' and '<!-- study2-table:end -->' of that
-file instead of being printed. Uses studies/plot_study.py's YAML reader (so the
+file instead of being printed (--block B: between '<!-- B:begin -->' and
+'<!-- B:end -->', for a second table in the same file). Uses studies/plot_study.py's YAML reader (so the
 same /usr/bin/python3 with matplotlib). Bad input: a message naming the file and
 key, exit status 2.
 """
-import argparse
 import math
 import os
 import sys
@@ -27,7 +27,14 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, ".."))
 import plot_study as ps  # noqa: E402  (its YAML reader and README blocks)
 
-BEGIN, END = "<!-- study2-table:begin -->", "<!-- study2-table:end -->"
+BLOCK = "study2-table"
+
+
+def markers(block):
+    return "<!-- %s:begin -->" % block, "<!-- %s:end -->" % block
+
+
+BEGIN, END = markers(BLOCK)
 HEADER = ("| run | speed [m/s] | vs nominal | initial forward speed [m/s] | stride length [m] | "
           "stride frequency [Hz] | stance [ms] (%) | "
           "flight [%] | CoT [J/(m kg)] | peak vGRF [BW] | impulse imbalance | CoM vy change [m/s] | periodic | "
@@ -37,21 +44,6 @@ HEADER = ("| run | speed [m/s] | vs nominal | initial forward speed [m/s] | stri
 
 def fmt(v, decimals):
     return "-" if v is None or not math.isfinite(v) else "%.*f" % (decimals, v)
-
-
-class Run:
-    def __init__(self, name, directory):
-        self.name, self.dir = name, directory
-        self.path = os.path.join(directory, "summary.yaml")
-        if not os.path.isfile(self.path):
-            raise ps.InputError("%s: no summary.yaml (run '%s')" % (self.path, name))
-        self.summary = ps.read_yaml(self.path)
-
-    def value(self, key, factor=1.0):
-        return factor * ps.number(self.summary, key, self.path, KeyError)
-
-    def optional(self, key):
-        return ps.number(self.summary, key, self.path)
 
 
 def initial_speed(run):
@@ -116,34 +108,22 @@ def table(runs, nominal):
 
 
 def main(argv=None):
-    p = argparse.ArgumentParser(description=__doc__.split("\n")[0],
-                                formatter_class=argparse.RawDescriptionHelpFormatter,
-                                epilog="\n".join(__doc__.split("\n")[2:]))
+    p = ps.cli_parser(__doc__)
     p.add_argument("runs", nargs="+", metavar="NAME=DIR")
     p.add_argument("--nominal", help="the run the speed change is against (default: the first)")
     p.add_argument("--readme", help="replace the table block of this markdown file")
+    p.add_argument("--block", default=BLOCK, help="the block's name in --readme (default %(default)s)")
     a = p.parse_args(argv)
-    try:
-        runs = []
-        for spec in a.runs:
-            name, sep, directory = spec.partition("=")
-            if not sep or not name or not directory:
-                raise ps.InputError("argument '%s': expected NAME=DIR" % spec)
-            runs.append(Run(name, directory))
+
+    def write():
+        runs = [ps.Summary(name, directory) for name, directory in ps.named_dirs(a.runs)]
         names = [r.name for r in runs]
         nominal_name = a.nominal or names[0]
         if nominal_name not in names:
             raise ps.InputError("--nominal '%s': not one of the runs (%s)" % (nominal_name, ", ".join(names)))
-        text = table(runs, runs[names.index(nominal_name)])
-        if a.readme:
-            ps.replace_block(a.readme, BEGIN, END, text)
-            print("wrote the table into", a.readme)
-        else:
-            sys.stdout.write(text)
-    except ps.InputError as e:
-        print("table_study2: error: %s" % e, file=sys.stderr)
-        return 2
-    return 0
+        return ps.write_table(table(runs, runs[names.index(nominal_name)]), a.readme, *markers(a.block))
+
+    return ps.run_cli("table_study2", write)
 
 
 if __name__ == "__main__":

@@ -16,7 +16,6 @@ of that file instead of being printed. A missing strengthened run is shown as '-
 Uses studies/plot_study.py's YAML reader (so the same /usr/bin/python3 with matplotlib).
 Bad input: a message naming the file and key, exit status 2.
 """
-import argparse
 import math
 import os
 import sys
@@ -68,16 +67,6 @@ def change(a, b, decimals):
     if a != 0:
         text += " (%+.0f %%)" % (100 * d / abs(a))
     return text
-
-
-class Run:
-    def __init__(self, name, directory):
-        self.name, self.dir = name, directory
-        self.path = os.path.join(directory, "summary.yaml")
-        self.summary = ps.read_yaml(self.path)
-
-    def value(self, key, factor=1):
-        return factor * ps.number(self.summary, key, self.path, KeyError)
 
 
 def gait_table(runs):
@@ -153,32 +142,23 @@ def tables(runs, restored):
 
 
 def main(argv=None):
-    p = argparse.ArgumentParser(description=__doc__.split("\n")[0],
-                                formatter_class=argparse.RawDescriptionHelpFormatter,
-                                epilog="\n".join(__doc__.split("\n")[2:]))
+    p = ps.cli_parser(__doc__)
     p.add_argument("--results", default=os.path.join(HERE, "results"))
     for name in RUN_NAMES:
         p.add_argument("--" + name, help="the %s run's folder (default RESULTS/%s)" % (name, name))
     p.add_argument("--restored", default="HAM,SOL,GAS")
     p.add_argument("--readme", help="replace the table block of this markdown file")
     a = p.parse_args(argv)
-    try:
+
+    def write():
         dirs = {name: getattr(a, name) or os.path.join(a.results, name) for name in RUN_NAMES}
         for name in ("young", "older"):  # both required: say so before reading any folder
             if not os.path.isdir(dirs[name]):
                 raise ps.InputError("%s: no result folder for the %s run" % (dirs[name], name))
-        runs = {name: Run(name, d) for name, d in dirs.items() if os.path.isdir(d)}
-        text = tables(runs, tuple(m.strip() for m in a.restored.split(",")))
-        if a.readme:
-            ps.replace_block(a.readme, BEGIN, END, text)
-            print("wrote the tables into", a.readme)
-        else:
-            sys.stdout.write(text)
-    except ps.InputError as e:
-        print("table_study3: error: %s" % e, file=sys.stderr)
-        return 2
-    return 0
+        runs = {name: ps.Summary(name, d) for name, d in dirs.items() if os.path.isdir(d)}
+        return ps.write_table(tables(runs, tuple(m.strip() for m in a.restored.split(","))), a.readme, BEGIN, END)
 
+    return ps.run_cli("table_study3", write)
 
 if __name__ == "__main__":
     sys.exit(main())
