@@ -36,12 +36,6 @@ std::vector<std::string> muscleNames(const YAML::Node& root) {
     return out;
 }
 
-std::string joined(const std::vector<std::string>& items) {
-    std::string out;
-    for (const auto& s : items) out += (out.empty() ? "" : ", ") + s;
-    return out;
-}
-
 // A muscle's value of `key`: its own entry's, else the model's muscle_defaults'
 // (an undefined node if neither has it).
 YAML::Node muscleValue(const YAML::Node& root, const YAML::Node& muscle, const std::string& key) {
@@ -276,7 +270,7 @@ void applyTransform(YAML::Node& root, const Config& modelFile, const Config& ch,
             ch.failAt("transform", "the transform '" + name + "' of '" + file.file() + "' uses itself");
     if (!file.isMap()) file.fail("expected named change lists (NAME: [change, ...])");
     if (!file.has(name)) ch.failAt("transform", "'" + file.file() + "' has no transform '" + name +
-                                                    "' (known: " + joined(file.keys()) + ")");
+                                                    "' (known: " + option::joined(file.keys()) + ")");
     stack.push_back({file.file(), name});
     applyList(root, modelFile, file[name], stack);
     stack.pop_back();

@@ -14,6 +14,7 @@
 #include "common/table.h"
 #include "optimize/checkpoint_io.h"
 #include "optimize/experiment.h"
+#include "optimize/option_reading.h"
 #include "optimize/optimizer_registry.h"
 #include "optimize/runner_evaluator.h"
 #include "optimize/mpi_launch.h"
@@ -118,10 +119,10 @@ std::vector<JobPart> loadJobParts(const OptimizeJobOptions& o) {
     // every name must be one of the file's, checked before any run starts.
     for (const std::string& name : o.variants)
         if (std::none_of(variants.begin(), variants.end(), [&](const SweepVariant& v) { return v.name == name; })) {
-            std::string names;
-            for (const auto& v : variants) names += (names.empty() ? "" : ", ") + v.name;
+            std::vector<std::string> names;
+            for (const auto& v : variants) names.push_back(v.name);
             throw InputError(o.experimentFile, 0, "--variants",
-                             "the sweep has no variant '" + name + "' (it has " + names + ")");
+                             "the sweep has no variant '" + name + "' (it has " + option::joined(names) + ")");
         }
     for (const auto& v : variants) {
         if (!o.variants.empty() && std::find(o.variants.begin(), o.variants.end(), v.name) == o.variants.end())

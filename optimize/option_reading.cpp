@@ -7,13 +7,11 @@
 
 namespace stride::option {
 
-namespace {
 std::string joined(const std::vector<std::string>& items) {
     std::string out;
     for (const auto& s : items) out += (out.empty() ? "" : ", ") + s;
     return out;
 }
-}  // namespace
 
 long integerAtLeast(const Config& c, const std::string& key, long fallback, long minimum) {
     if (!c.has(key)) return fallback;

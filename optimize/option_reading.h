@@ -22,5 +22,7 @@ std::string choice(const Config& c, const std::string& key, const std::string& f
 // `name` is one of the model's muscles; else fails at `at` (the node that
 // names it), listing them.
 void requireMuscle(const Config& at, const std::string& name, const std::vector<std::string>& muscles);
+// "a, b, c": the list an error message names.
+std::string joined(const std::vector<std::string>& items);
 
 }  // namespace stride::option

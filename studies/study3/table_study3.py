@@ -160,5 +160,6 @@ def main(argv=None):
 
     return ps.run_cli("table_study3", write)
 
+
 if __name__ == "__main__":
     sys.exit(main())
