@@ -5,7 +5,10 @@
 // result fails here, and the results must then be re-simulated
 // (studies/resimulate_result.sh) or re-optimized. A superseded run's folder
 // keeps the experiment that made it (experiment.yaml), which must still load
-// from there: its start and reference paths resolve from that folder.
+// from there: its start and reference paths resolve from that folder. And
+// every experiment file the studies ship (a YAML file with `cost:`) loads,
+// with each variant of its sweep: a run's command in a README must not fail
+// on a start, a model change or a bound the code no longer accepts.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -16,6 +19,7 @@
 
 #include "common/config.h"
 #include "optimize/experiment.h"
+#include "optimize/sweep.h"
 #include "simulate/run.h"
 #include "simulate/solution.h"
 
@@ -67,4 +71,28 @@ TEST(CommittedResults, EveryKeptExperimentFileLoadsFromItsFolder) {
         EXPECT_NO_THROW(Experiment::loadFile(e.path().string())) << e.path().string();
     }
     EXPECT_GE(found, 5) << "the superseded runs' experiment files are missing";
+}
+
+TEST(CommittedResults, EveryShippedExperimentFileLoadsWithEachSweepVariant) {
+    int experiments = 0, variants = 0;
+    const fs::path studies = fs::path(STRIDE_SOURCE_DIR) / "studies";
+    for (auto it = fs::recursive_directory_iterator(studies); it != fs::recursive_directory_iterator(); ++it) {
+        const fs::path& path = it->path();
+        if (it->is_directory() && (path.filename() == "results" || path.filename() == "figures")) {
+            it.disable_recursion_pending();  // results keep their own experiment.yaml (the test above)
+            continue;
+        }
+        if (!it->is_regular_file() || path.extension() != ".yaml") continue;
+        const Config file = Config::loadFile(path.string());
+        if (!file.has("cost")) continue;  // a solution (a start) or a model file
+        ++experiments;
+        SCOPED_TRACE(path.string());
+        EXPECT_NO_THROW(Experiment::loadFile(path.string()));
+        for (const SweepVariant& variant : readSweep(file)) {
+            ++variants;
+            EXPECT_NO_THROW(Experiment::loadFile(path.string(), &variant)) << "variant " << variant.name;
+        }
+    }
+    EXPECT_GE(experiments, 20) << "the studies' experiment files are missing";
+    EXPECT_GE(variants, 30) << "the sweeps of study 2 are missing";
 }
