@@ -90,7 +90,19 @@ Experiment Experiment::loadFile(const std::string& path, const SweepVariant* var
     }
     e.start.modelPath = e.modelPath;
     e.start.controlsFor(*model);  // excitations match the model's muscles
-    e.variables = DesignVariables::parse(c["variables"], e.start, model->channelNames());
+    Config variables = c["variables"];
+    if (variant && variant->hasVariables) {
+        // The variant's entries replace the experiment's whole entries of the
+        // same key, or add to them; keys and values keep their own lines for
+        // the error messages (a variant's error names the variant's line).
+        if (!variables.isMap()) variables.fail("expected a map (a sweep variant changes its entries)");
+        YAML::Node merged(YAML::NodeType::Map);
+        for (const auto& kv : variables.node())
+            if (!variant->variables.has(kv.first.Scalar())) merged.force_insert(kv.first, kv.second);
+        for (const auto& kv : variant->variables.node()) merged.force_insert(kv.first, kv.second);
+        variables = variables.derived(merged, variables.path());
+    }
+    e.variables = DesignVariables::parse(variables, e.start, model->channelNames());
     if (c.has("bound_rule")) {
         const Config r = c["bound_rule"];
         r.allowOnly({"variable", "threshold", "sd", "widen_sd", "max_repeats"});

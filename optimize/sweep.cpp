@@ -68,12 +68,18 @@ std::vector<SweepVariant> readSweep(const Config& experiment) {
         if (item.has("parameter")) {
             expandParameter(item, out);
         } else {
-            item.allowOnly({"name", "model_changes", "start"});
+            item.allowOnly({"name", "model_changes", "start", "variables"});
             SweepVariant variant;
             variant.name = item.string("name");
             if (item.has("start")) {
                 variant.hasStart = true;
                 variant.start = item["start"];
+            }
+            if (item.has("variables")) {
+                variant.hasVariables = true;
+                variant.variables = item["variables"];
+                if (!variant.variables.isMap() || variant.variables.size() == 0)
+                    variant.variables.fail("expected a map of `variables:` entries, e.g. {trunk_velocity: {x: [2, 7]}}");
             }
             variant.modelChanges = item["model_changes"];
             if (!variant.modelChanges.isSequence()) variant.modelChanges.fail("expected a list of changes");

@@ -13,6 +13,14 @@
 //     - name: torque_driven                                  # its own start solution
 //       start: torque_start.yaml
 //       model_changes: [...]
+//     - name: vmax_4_low                                     # its own bounds
+//       model_changes: [{muscles: all, set: {vmax: 4}}]
+//       variables: {trunk_velocity: {x: [2.0, 7.0], y: [-0.8, 0.0]}}
+//
+// A named variant's `variables:` entries replace the experiment's entries of
+// the same key (a whole entry: `trunk_velocity` above gives both x and y);
+// the other entries stay the experiment's. A slower model may need a lower
+// speed bound than the nominal one, and that is the experiment's only change.
 //
 // A `parameter` entry takes `muscles:` (a list of names, default all) and
 // `name:` (the prefix of its variants' names, default the parameter).
@@ -32,6 +40,9 @@ struct SweepVariant {
     // experiment file), e.g. for a model with other excitation channels.
     bool hasStart = false;
     Config start;
+    // Its own `variables:` entries (a map), each replacing the experiment's.
+    bool hasVariables = false;
+    Config variables;
 };
 
 // The variants of an experiment's `sweep:` block, in file order; empty when

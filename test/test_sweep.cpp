@@ -120,6 +120,67 @@ TEST(Sweep, BadVariantsNameTheFileAndLine) {
     }
 }
 
+// A named variant's `variables:` entries replace the experiment's entries of
+// the same key (a slower model's lower speed bound) or add new ones; the other
+// entries, and every other variant, keep the experiment's decision variables.
+TEST(Sweep, AVariantsVariablesReplaceOrAddTheExperimentsEntries) {
+    const std::string dir = stride::testing::makeTempDir("sweep_variables");
+    const std::string path =
+        sweepFile(dir,
+                  "sweep:\n"
+                  "  - name: wider\n"
+                  "    model_changes: []\n"
+                  "    variables:\n"
+                  "      excitations: {muscles: [VAS, SOL], bounds: [0, 0.8]}\n"
+                  "      stride_duration: [0.6, 0.8]\n"
+                  "  - name: same\n"
+                  "    model_changes: []\n");
+    const auto variants = stride::readSweep(stride::Config::loadFile(path));
+    ASSERT_EQ(variants.size(), 2u);
+    const auto nominal = stride::Experiment::loadFile(path);
+    const auto wider = stride::Experiment::loadFile(path, &variants[0]);
+    const auto same = stride::Experiment::loadFile(path, &variants[1]);
+
+    const auto& nv = nominal.variables;
+    ASSERT_GT(nv.size(), 0u);
+    EXPECT_EQ(nv.indexOf("stride_duration"), -1);
+    EXPECT_EQ(nv.indexOf("excitation.SOL.0"), -1);
+    EXPECT_EQ(nv.variables()[nv.indexOf("excitation.VAS.0")].upper, 1.0);
+    // The replaced entry: two muscles' nodes, with the variant's bounds; the added one.
+    const auto& wv = wider.variables;
+    EXPECT_EQ(wv.size(), 2 * nv.size() + 1);
+    ASSERT_GE(wv.indexOf("excitation.SOL.0"), 0);
+    EXPECT_EQ(wv.variables()[wv.indexOf("excitation.SOL.0")].upper, 0.8);
+    EXPECT_EQ(wv.variables()[wv.indexOf("excitation.VAS.0")].upper, 0.8);
+    ASSERT_GE(wv.indexOf("stride_duration"), 0);
+    EXPECT_EQ(wv.variables()[wv.indexOf("stride_duration")].lower, 0.6);
+    EXPECT_EQ(wv.variables()[wv.indexOf("stride_duration")].upper, 0.8);
+    // A variant without `variables:` has the experiment's.
+    ASSERT_EQ(same.variables.size(), nv.size());
+    for (std::size_t i = 0; i < nv.size(); ++i) {
+        EXPECT_EQ(same.variables.variables()[i].name, nv.variables()[i].name);
+        EXPECT_EQ(same.variables.variables()[i].upper, nv.variables()[i].upper);
+    }
+
+    // Errors in a variant's entries name the variant's line and key.
+    const std::string bad =
+        sweepFile(dir, "sweep:\n  - name: typo\n    model_changes: []\n    variables:\n      stride_durations: [0.6, 0.8]\n");
+    const auto badVariants = stride::readSweep(stride::Config::loadFile(bad));
+    try {
+        stride::Experiment::loadFile(bad, &badVariants[0]);
+        FAIL() << "expected an InputError";
+    } catch (const stride::InputError& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("stride_durations"), std::string::npos) << what;
+        EXPECT_NE(what.find("experiment.yaml:" +
+                            std::to_string(stride::testing::lineOf(readText(bad), "stride_durations"))),
+                  std::string::npos)
+            << what;
+    }
+    const std::string notMap = sweepFile(dir, "sweep:\n  - name: list\n    model_changes: []\n    variables: [1]\n");
+    EXPECT_NE(errorOf(notMap).find("expected a map of `variables:` entries"), std::string::npos) << errorOf(notMap);
+}
+
 // --variants: only the named variants run, in the file's order, each into its
 // own folder; a name the sweep does not have stops the job before any run.
 TEST(Sweep, TheVariantsOptionPicksNamedVariantsAndRejectsUnknownNames) {

@@ -33,7 +33,13 @@ budget: {evaluations: 1000000, wall_seconds: 3500}
 seed: 42
 checkpoint: {every_seconds: 60}
 sweep:
-  - {parameter: vmax, set: [4, 6, 8, 10, 12, 14]}          # vmax_4 ... vmax_14
+  # vmax 4 Lo/s runs slower than the probe's 3 m/s lower bound: from that bound
+  # its best step (25 min) averaged 2.69 m/s and braked 13 % more than it
+  # propelled. So vmax_4 has the bound lowered to 2 m/s, its only other change.
+  - name: vmax_4
+    model_changes: [{muscles: all, set: {vmax: 4}}]
+    variables: {trunk_velocity: {x: [2.0, 7.0], y: [-0.8, 0.0]}}
+  - {parameter: vmax, set: [6, 8, 10, 12, 14]}             # vmax_6 ... vmax_14
   - name: aR_0.1
     model_changes: [{muscles: all, set: {a_rel_base: 0.1, a_rel_ft: 0}}]
   - name: aR_0.3
