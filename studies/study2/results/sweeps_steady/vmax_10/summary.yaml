@@ -1,91 +1,91 @@
 # stride simulate: measures of one simulated stride (analysis.md); units in the key names
 status: ok
-end_time_s: 0.2631406954
-target_time_s: 0.2631406954
-speed_m_per_s: 4.550694925
-stride_length_m: 2.394946054
-stride_frequency_hz: 1.900124188
-stance_fraction: 0.3198272277
-flight_fraction: 0.3585545796
-toe_off_fraction: 0.3456706443
-metabolic_power_w_per_kg: 21.57893332
-cot_j_per_m_kg: 4.741898473
-muscle_energy_step_j: 316.0385358
-peak_vgrf_bw: 3.885729747
+end_time_s: 0.26209671
+target_time_s: 0.26209671
+speed_m_per_s: 4.711342887
+stride_length_m: 2.469654941
+stride_frequency_hz: 1.907692775
+stance_fraction: 0.3173234423
+flight_fraction: 0.363567584
+toe_off_fraction: 0.3433306851
+metabolic_power_w_per_kg: 21.82307219
+cot_j_per_m_kg: 4.632028004
+muscle_energy_step_j: 318.6879511
+peak_vgrf_bw: 3.953337115
 impact_peak_bw: .nan
 impact_peak_distinct: false
 loading_rate_bw_per_s: .nan
-knee_flexion_heelstrike_deg: 4.412326709
-knee_flexion_stance_max_deg: 9.648249549
-knee_flexion_swing_max_deg: 93.98228749
-knee_rom_stance_deg: 23.91298446
-knee_rom_swing_deg: 89.50653374
-external_work_j_per_m_kg: 0.9010543205
-com_vertical_excursion_m: 0.0222796056
-com_vertical_velocity_change_m_per_s: -0.740874783
-com_height_change_m: -0.01897204896
-peak_knee_contact_bw: 8.765931302
+knee_flexion_heelstrike_deg: 3.349433462
+knee_flexion_stance_max_deg: 6.989884528
+knee_flexion_swing_max_deg: 95.07348748
+knee_rom_stance_deg: 21.48638702
+knee_rom_swing_deg: 91.72459648
+external_work_j_per_m_kg: 0.9147625801
+com_vertical_excursion_m: 0.02288326787
+com_vertical_velocity_change_m_per_s: -0.733236402
+com_height_change_m: -0.01929719212
+peak_knee_contact_bw: 8.772416602
 periodicity:
   ok: true
   eps_theta: 0
   eps_omega: 0
   angle_error_deg:
-    trunk: -1.996736544
-    thigh_r: 1.999169724
-    shank_r: 1.935742681
-    foot_r: -1.981453368
-    toes_r: -1.922275635
-    thigh_l: -1.429011223
-    shank_l: 1.793705186
-    foot_l: -1.920101486
-    toes_l: -1.968581462
+    trunk: -1.998387743
+    thigh_r: 1.99785453
+    shank_r: 1.998396994
+    foot_r: -1.995352214
+    toes_r: -1.939993077
+    thigh_l: -1.000773144
+    shank_l: 1.99485646
+    foot_l: -1.103038992
+    toes_l: -1.150685193
   velocity_error_deg_per_s:
-    trunk: 14.95641855
-    thigh_r: 14.22157524
-    shank_r: 14.43328504
-    foot_r: -7.862376114
-    toes_r: -1.057089622
-    thigh_l: 7.602046689
-    shank_l: -13.86087702
-    foot_l: 14.30953684
-    toes_l: 13.44957293
+    trunk: 14.96920378
+    thigh_r: 14.89818585
+    shank_r: 14.70832304
+    foot_r: -0.3307616849
+    toes_r: 4.01557719
+    thigh_l: 7.530331616
+    shank_l: -14.68792479
+    foot_l: 3.511391237
+    toes_l: 3.030670388
 criteria:
-  min_act: 4.712698056
-  min_stress: 2778.476933
-  min_cot: 4.32657729
-  max_speed: -4.550694925
-  passive_moment_integral: 300.8893113
-  grf_impulse_imbalance: 0.02970809301
+  min_act: 4.820204348
+  min_stress: 2786.436318
+  min_cot: 4.230868495
+  max_speed: -4.711342887
+  passive_moment_integral: 318.3542991
+  grf_impulse_imbalance: 0.02999587581
 muscles:
-  BF: {energy_j: 22.67560557, peak_stress_n_per_cm2: 26.11404864, peak_sec_strain: 0.03231968127}
-  GAS: {energy_j: 31.7690573, peak_stress_n_per_cm2: 32.52561123, peak_sec_strain: 0.0360697164}
-  GLU: {energy_j: 42.76083685, peak_stress_n_per_cm2: 29.32821512, peak_sec_strain: 0.03425096502}
-  HAM: {energy_j: 55.06249741, peak_stress_n_per_cm2: 33.31795366, peak_sec_strain: 0.0365064119}
-  ILP: {energy_j: 37.4028852, peak_stress_n_per_cm2: 34.07599077, peak_sec_strain: 0.03691936661}
-  RF: {energy_j: 20.64882926, peak_stress_n_per_cm2: 27.29573701, peak_sec_strain: 0.03304284311}
-  SOL: {energy_j: 18.52671193, peak_stress_n_per_cm2: 16.30634394, peak_sec_strain: 0.02553923916}
-  TA: {energy_j: 25.77689645, peak_stress_n_per_cm2: 19.89398233, peak_sec_strain: 0.02820918969}
-  VAS: {energy_j: 61.41521587, peak_stress_n_per_cm2: 16.93740708, peak_sec_strain: 0.02602875877}
-sim_wall_time_s: 0.008443288
-integrator_steps: 140
+  BF: {energy_j: 22.55710201, peak_stress_n_per_cm2: 26.42383048, peak_sec_strain: 0.03251081619}
+  GAS: {energy_j: 32.47445841, peak_stress_n_per_cm2: 32.69694385, peak_sec_strain: 0.03616459248}
+  GLU: {energy_j: 44.16786426, peak_stress_n_per_cm2: 30.26782817, peak_sec_strain: 0.03479530323}
+  HAM: {energy_j: 56.10067906, peak_stress_n_per_cm2: 33.758949, peak_sec_strain: 0.03674721487}
+  ILP: {energy_j: 37.45500247, peak_stress_n_per_cm2: 35.45557994, peak_sec_strain: 0.03765930426}
+  RF: {energy_j: 20.13761821, peak_stress_n_per_cm2: 28.13360066, peak_sec_strain: 0.03354614771}
+  SOL: {energy_j: 18.50396194, peak_stress_n_per_cm2: 15.88887971, peak_sec_strain: 0.02521021144}
+  TA: {energy_j: 26.38622939, peak_stress_n_per_cm2: 19.24483461, peak_sec_strain: 0.02774513521}
+  VAS: {energy_j: 60.90503535, peak_stress_n_per_cm2: 16.66374029, peak_sec_strain: 0.02581762211}
+sim_wall_time_s: 0.007399962
+integrator_steps: 137
 optimization:
   experiment: "sweeps_steady.yaml"
   variant: "vmax_10"
   optimizer: cmaes
   decision_variables: 200
-  evaluations: 159753
-  wall_time_s: 1500.48
+  evaluations: 352717
+  wall_time_s: 3551.01
   threads: 1
   ranks: 1
   seed: 42
-  best_cost: -1.5261436659456349
+  best_cost: -1.5793026663004084
   stop_reason: time budget used
   stop_detail: ""
   cost_parts:
-    max_speed: -1.5576569997623677
+    max_speed: -1.6126451777222579
     grf_impulse: 0
     periodicity: 0
-    passive_moments: 0.031513333816732832
+    passive_moments: 0.033342511421849415
     failure: 0
 bound_rule:
   variable: trunk_velocity.x
@@ -94,6 +94,6 @@ bound_rule:
   widen_sd: 1
   max_repeats: 3
   attempts:
-    - {folder: attempt_0, lower: 3, upper: 7, optimum: 4.7457538306853113, of_upper: 0.67796483295504451, fired: false}
+    - {folder: attempt_0, lower: 3, upper: 7, optimum: 4.9089919098374786, of_upper: 0.70128455854821126, fired: false}
   repeats: 0
   final: attempt_0

@@ -1,89 +1,89 @@
 # stride simulate: measures of one simulated stride (analysis.md); units in the key names
 status: ok
-end_time_s: 0.2677203933
-target_time_s: 0.2677203933
-speed_m_per_s: 2.689895683
-stride_length_m: 1.44027986
-stride_frequency_hz: 1.867620146
-stance_fraction: 0.366010891
-flight_fraction: 0.266189664
-toe_off_fraction: 0.3667864688
-metabolic_power_w_per_kg: 16.67833812
-cot_j_per_m_kg: 6.200366144
-muscle_energy_step_j: 241.5075216
-peak_vgrf_bw: 4.420576099
+end_time_s: 0.2670174292
+target_time_s: 0.2670174292
+speed_m_per_s: 2.583247573
+stride_length_m: 1.379544252
+stride_frequency_hz: 1.872536941
+stance_fraction: 0.415730625
+flight_fraction: 0.2318784973
+toe_off_fraction: 0.3766301668
+metabolic_power_w_per_kg: 16.37662274
+cot_j_per_m_kg: 6.339548292
+muscle_energy_step_j: 235.9590265
+peak_vgrf_bw: 4.416602038
 impact_peak_bw: .nan
 impact_peak_distinct: false
 loading_rate_bw_per_s: .nan
-knee_flexion_heelstrike_deg: 8.401098938
-knee_flexion_stance_max_deg: 14.68818725
-knee_flexion_swing_max_deg: 59.44791194
-knee_rom_stance_deg: 19.79448678
-knee_rom_swing_deg: 47.05179123
-external_work_j_per_m_kg: 0.9922870417
-com_vertical_excursion_m: 0.03644936867
-com_vertical_velocity_change_m_per_s: -0.3395194933
-com_height_change_m: -0.01489116927
-peak_knee_contact_bw: 9.311234498
+knee_flexion_heelstrike_deg: 10.66464119
+knee_flexion_stance_max_deg: 17.00259963
+knee_flexion_swing_max_deg: 57.74634803
+knee_rom_stance_deg: 17.00814092
+knee_rom_swing_deg: 44.17521677
+external_work_j_per_m_kg: 1.002814975
+com_vertical_excursion_m: 0.03841454789
+com_vertical_velocity_change_m_per_s: -0.32104768
+com_height_change_m: -0.01227972945
+peak_knee_contact_bw: 10.12308115
 periodicity:
   ok: true
   eps_theta: 0
   eps_omega: 0
   angle_error_deg:
-    trunk: -1.99698773
-    thigh_r: 1.9990655
-    shank_r: -1.995956276
-    foot_r: -1.728679981
-    toes_r: -1.646381964
-    thigh_l: -1.883190376
-    shank_l: 1.718038926
-    foot_l: 1.994715721
-    toes_l: 1.971594955
+    trunk: -1.996128404
+    thigh_r: 1.993561032
+    shank_r: -0.9129290368
+    foot_r: 0.6686703838
+    toes_r: 0.7465932482
+    thigh_l: -1.675169121
+    shank_l: 1.443629286
+    foot_l: 1.998477914
+    toes_l: 1.962166396
   velocity_error_deg_per_s:
-    trunk: 14.98449672
-    thigh_r: 14.90778587
-    shank_r: 14.78898078
-    foot_r: -14.20607101
-    toes_r: 14.24768405
-    thigh_l: 14.97490971
-    shank_l: 14.96569006
-    foot_l: 14.74016172
-    toes_l: 14.27700182
+    trunk: 14.99634801
+    thigh_r: 14.96641274
+    shank_r: 14.87283974
+    foot_r: -13.99678407
+    toes_r: 14.97770227
+    thigh_l: 14.95903932
+    shank_l: 14.91029078
+    foot_l: 14.71162577
+    toes_l: 14.11901692
 criteria:
-  min_act: 4.472955165
-  min_stress: 2295.232722
-  min_cot: 5.497736666
-  max_speed: -2.689895683
-  passive_moment_integral: 74.90411093
-  grf_impulse_imbalance: 0.1306951453
+  min_act: 4.379286644
+  min_stress: 2352.280729
+  min_cot: 5.6079111
+  max_speed: -2.583247573
+  passive_moment_integral: 53.40340115
+  grf_impulse_imbalance: 0.1589828777
 muscles:
-  BF: {energy_j: 15.29911514, peak_stress_n_per_cm2: 24.362556, peak_sec_strain: 0.0312170005}
-  GAS: {energy_j: 24.22786303, peak_stress_n_per_cm2: 30.46581309, peak_sec_strain: 0.03490891578}
-  GLU: {energy_j: 27.30478304, peak_stress_n_per_cm2: 27.55132747, peak_sec_strain: 0.0331971851}
-  HAM: {energy_j: 41.2446593, peak_stress_n_per_cm2: 28.04717137, peak_sec_strain: 0.03349457949}
-  ILP: {energy_j: 28.12598069, peak_stress_n_per_cm2: 30.14709091, peak_sec_strain: 0.03472583478}
-  RF: {energy_j: 13.57875897, peak_stress_n_per_cm2: 29.62947707, peak_sec_strain: 0.03442642985}
-  SOL: {energy_j: 15.42520928, peak_stress_n_per_cm2: 24.1682931, peak_sec_strain: 0.03109230915}
-  TA: {energy_j: 26.40235902, peak_stress_n_per_cm2: 25.33099449, peak_sec_strain: 0.03183142754}
-  VAS: {energy_j: 49.89879314, peak_stress_n_per_cm2: 15.75723821, peak_sec_strain: 0.02510556768}
-sim_wall_time_s: 0.012536153
-integrator_steps: 144
+  BF: {energy_j: 15.69382611, peak_stress_n_per_cm2: 26.39652299, peak_sec_strain: 0.03249401344}
+  GAS: {energy_j: 24.96052609, peak_stress_n_per_cm2: 26.58620431, peak_sec_strain: 0.03261055308}
+  GLU: {energy_j: 27.75848174, peak_stress_n_per_cm2: 25.69221115, peak_sec_strain: 0.03205758016}
+  HAM: {energy_j: 38.59258884, peak_stress_n_per_cm2: 26.93249529, peak_sec_strain: 0.03282224568}
+  ILP: {energy_j: 29.09331712, peak_stress_n_per_cm2: 32.42104836, peak_sec_strain: 0.03601169164}
+  RF: {energy_j: 14.00232676, peak_stress_n_per_cm2: 28.95778632, peak_sec_strain: 0.03403397415}
+  SOL: {energy_j: 14.43517864, peak_stress_n_per_cm2: 21.78076803, peak_sec_strain: 0.02951661772}
+  TA: {energy_j: 24.24113197, peak_stress_n_per_cm2: 22.65608866, peak_sec_strain: 0.03010387926}
+  VAS: {energy_j: 47.1816492, peak_stress_n_per_cm2: 17.42409683, peak_sec_strain: 0.02640003411}
+sim_wall_time_s: 0.011351571
+integrator_steps: 136
 optimization:
   experiment: "sweeps_steady.yaml"
   variant: "vmax_4"
   optimizer: cmaes
   decision_variables: 200
-  evaluations: 147707
-  wall_time_s: 1500.47
+  evaluations: 187873
+  wall_time_s: 1500.35
   threads: 1
   ranks: 1
   seed: 42
-  best_cost: 1.1010237350496761
+  best_cost: 1.7010310997352009
   stop_reason: time budget used
   stop_detail: ""
   cost_parts:
-    max_speed: -0.92072417688836272
-    grf_impulse: 2.0139029066037488
+    max_speed: -0.88421960392003951
+    grf_impulse: 2.5796575531371206
     periodicity: 0
-    passive_moments: 0.0078450053342899381
+    passive_moments: 0.0055931505181199036
     failure: 0
