@@ -166,7 +166,9 @@ def sweep_results(directory):
 
 
 def figure_sweep_speed(sweeps):
-    fig, axes = plt.subplots(3, len(sweeps), figsize=(3.2 * len(sweeps), 6.5), squeeze=False)
+    # One y scale per row, so that a parameter's effect is read against the others'
+    # (C_ecc's 0.04 m/s would otherwise fill its panel as vmax's 2.6 m/s fills its).
+    fig, axes = plt.subplots(3, len(sweeps), figsize=(3.2 * len(sweeps), 6.5), squeeze=False, sharey="row")
     for col, (symbol, runs) in enumerate(sweeps.items()):
         x = [v for v, _ in runs]
         for row, (key, label) in enumerate((("speed_m_per_s", "speed [m/s]"),

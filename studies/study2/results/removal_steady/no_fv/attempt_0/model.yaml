@@ -1,4 +1,4 @@
-# model of experiment sprint_removal_steady/no_fv (studies/study2/results/sprint_steady/model.yaml with the experiment's model_changes)
+# model of experiment sprint_removal_steady/no_fv (results/sprint_steady/model.yaml with the experiment's model_changes)
 name: runner2d
 format_version: 1
 body:

@@ -1,89 +1,89 @@
 # stride simulate: measures of one simulated stride (analysis.md); units in the key names
 status: ok
-end_time_s: 0.2540603978
-target_time_s: 0.2540603978
-speed_m_per_s: 4.460627916
-stride_length_m: 2.266537806
-stride_frequency_hz: 1.968035964
-stance_fraction: 0.3709524979
-flight_fraction: 0.3428969035
-toe_off_fraction: 0.34262528
-metabolic_power_w_per_kg: 33.11589749
-cot_j_per_m_kg: 7.424043906
-muscle_energy_step_j: 483.9291003
-peak_vgrf_bw: 6.778698421
-impact_peak_bw: 6.778698421
-impact_peak_distinct: true
-loading_rate_bw_per_s: 886.761572
-knee_flexion_heelstrike_deg: 5.929181477
-knee_flexion_stance_max_deg: 9.476117764
-knee_flexion_swing_max_deg: 54.01181812
-knee_rom_stance_deg: 24.06905012
-knee_rom_swing_deg: 64.82501517
-external_work_j_per_m_kg: 1.116035412
-com_vertical_excursion_m: 0.03893373229
-com_vertical_velocity_change_m_per_s: -0.3671685177
-com_height_change_m: -0.004390564529
-peak_knee_contact_bw: 11.9440913
+end_time_s: 0.2494334125
+target_time_s: 0.2494334125
+speed_m_per_s: 6.591918655
+stride_length_m: 3.28848953
+stride_frequency_hz: 2.004542996
+stance_fraction: 0.2941769772
+flight_fraction: 0.409769729
+toe_off_fraction: 0.268158447
+metabolic_power_w_per_kg: 35.95845702
+cot_j_per_m_kg: 5.454930333
+muscle_energy_step_j: 518.3665011
+peak_vgrf_bw: 9.42231176
+impact_peak_bw: .nan
+impact_peak_distinct: false
+loading_rate_bw_per_s: .nan
+knee_flexion_heelstrike_deg: 10.65281335
+knee_flexion_stance_max_deg: 10.65281335
+knee_flexion_swing_max_deg: 52.47032531
+knee_rom_stance_deg: 26.38754194
+knee_rom_swing_deg: 63.02538289
+external_work_j_per_m_kg: 1.033291744
+com_vertical_excursion_m: 0.04054841769
+com_vertical_velocity_change_m_per_s: -0.5506356542
+com_height_change_m: -0.009132025006
+peak_knee_contact_bw: 13.84343202
 periodicity:
   ok: true
   eps_theta: 0
   eps_omega: 0
   angle_error_deg:
-    trunk: -1.623152017
-    thigh_r: -1.22550724
-    shank_r: -1.069453019
-    foot_r: -1.010061844
-    toes_r: -1.004420946
-    thigh_l: 0.09031775538
-    shank_l: -0.6177021959
-    foot_l: -1.193742081
-    toes_l: -1.205154841
+    trunk: -0.8345195678
+    thigh_r: -1.707826097
+    shank_r: 1.682694401
+    foot_r: -1.957226254
+    toes_r: -1.874388852
+    thigh_l: -1.439084166
+    shank_l: -1.407937175
+    foot_l: -1.872537112
+    toes_l: -1.878034148
   velocity_error_deg_per_s:
-    trunk: 12.26848128
-    thigh_r: 3.399033663
-    shank_r: 4.066478114
-    foot_r: -9.278975075
-    toes_r: -8.285613094
-    thigh_l: 14.49407686
-    shank_l: 5.298844054
-    foot_l: -2.279497058
-    toes_l: -3.267870015
+    trunk: 14.28557458
+    thigh_r: 14.33429399
+    shank_r: 10.71298383
+    foot_r: -11.46439664
+    toes_r: 12.97371946
+    thigh_l: 9.054293892
+    shank_l: 14.40928204
+    foot_l: 12.97444694
+    toes_l: 11.96193651
 criteria:
-  min_act: 4.027586536
-  min_stress: 4102.381878
-  min_cot: 7.000336742
-  max_speed: -4.460627916
-  passive_moment_integral: 430.2712105
-  grf_impulse_imbalance: 0.02351134086
+  min_act: 4.20576539
+  min_stress: 4127.475511
+  min_cot: 5.16821563
+  max_speed: -6.591918655
+  passive_moment_integral: 568.1971819
+  grf_impulse_imbalance: 0.02912575211
 muscles:
-  BF: {energy_j: 28.12387325, peak_stress_n_per_cm2: 24.65582044, peak_sec_strain: 0.03140434365}
-  GAS: {energy_j: 58.44163832, peak_stress_n_per_cm2: 21.32231101, peak_sec_strain: 0.02920432229}
-  GLU: {energy_j: 50.61130546, peak_stress_n_per_cm2: 27.10344959, peak_sec_strain: 0.03292625067}
-  HAM: {energy_j: 77.2208623, peak_stress_n_per_cm2: 28.18829457, peak_sec_strain: 0.03357873963}
-  ILP: {energy_j: 41.82091178, peak_stress_n_per_cm2: 31.45994462, peak_sec_strain: 0.03547390287}
-  RF: {energy_j: 36.20312706, peak_stress_n_per_cm2: 21.67169791, peak_sec_strain: 0.02944262073}
-  SOL: {energy_j: 40.00318122, peak_stress_n_per_cm2: 18.05104273, peak_sec_strain: 0.02687083379}
-  TA: {energy_j: 69.91715567, peak_stress_n_per_cm2: 27.19743762, peak_sec_strain: 0.03298329114}
-  VAS: {energy_j: 81.58704522, peak_stress_n_per_cm2: 13.3679584, peak_sec_strain: 0.02312397572}
-sim_wall_time_s: 0.018874343
-integrator_steps: 134
+  BF: {energy_j: 27.62661682, peak_stress_n_per_cm2: 23.03347466, peak_sec_strain: 0.03035356624}
+  GAS: {energy_j: 66.11283414, peak_stress_n_per_cm2: 25.98269103, peak_sec_strain: 0.0322382946}
+  GLU: {energy_j: 66.64961353, peak_stress_n_per_cm2: 32.3912309, peak_sec_strain: 0.03599512789}
+  HAM: {energy_j: 90.02222326, peak_stress_n_per_cm2: 30.6772097, peak_sec_strain: 0.03502982125}
+  ILP: {energy_j: 44.78989512, peak_stress_n_per_cm2: 31.92563491, peak_sec_strain: 0.03573549207}
+  RF: {energy_j: 36.88107858, peak_stress_n_per_cm2: 21.93953799, peak_sec_strain: 0.02962400232}
+  SOL: {energy_j: 35.81747814, peak_stress_n_per_cm2: 16.44769618, peak_sec_strain: 0.02564971387}
+  TA: {energy_j: 61.49621393, peak_stress_n_per_cm2: 25.35116947, peak_sec_strain: 0.03184410116}
+  VAS: {energy_j: 88.97054759, peak_stress_n_per_cm2: 17.03635635, peak_sec_strain: 0.02610467878}
+sim_wall_time_s: 0.015336573
+integrator_steps: 146
 optimization:
-  experiment: "studies/study2/removal_steady.yaml"
+  experiment: "removal_steady.yaml"
   variant: "no_fv"
   optimizer: cmaes
   decision_variables: 200
-  evaluations: 102658
-  wall_time_s: 1500.65
+  evaluations: 271739
+  wall_time_s: 3551.15
   threads: 1
   ranks: 1
   seed: 43
-  best_cost: -1.4817639559587474
+  best_cost: -2.1968377563917185
   stop_reason: time budget used
   stop_detail: ""
   cost_parts:
-    max_speed: -1.5268279704665673
+    max_speed: -2.2563473062349964
     grf_impulse: 0
     periodicity: 0
-    passive_moments: 0.045064014507819813
+    passive_moments: 0.059509549843277838
     failure: 0
