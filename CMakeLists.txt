@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.16)
 project(stride VERSION 0.1.0 LANGUAGES CXX)
 
-# Simbody 3.7's headers do not compile as C++20 (simbody-notes.md).
+# Simbody 3.7's headers do not compile as C++20 (docs/simbody-notes.md).
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)

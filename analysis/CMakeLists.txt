@@ -1,4 +1,4 @@
-# Measures of a simulated stride (analysis.md): plain, stateless functions over
+# Measures of a simulated stride (docs/analysis.md): plain, stateless functions over
 # sampled curves; no Simbody here.
 add_library(stride_analysis
   measures.cpp

@@ -1,4 +1,4 @@
-// Measures of a simulated stride (../shared/spec/analysis.md) as plain,
+// Measures of a simulated stride (docs/analysis.md) as plain,
 // stateless functions over sampled curves: times t_i (non-decreasing, not
 // necessarily uniform) and values y_i.
 //
@@ -30,7 +30,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // ------------------------------------------------------------ parameters
 
 struct ContactParams {
-    // A foot is loaded while its vertical GRF is above this (simulation.md:
+    // A foot is loaded while its vertical GRF is above this (docs/simulation.md:
     // 1 % of body weight; model file simulation.contact_threshold_bw).
     double threshold_bw = 0.01;
 };
@@ -46,7 +46,7 @@ struct ImpactParams {
     // local maximum followed by a dip would otherwise pass for an impact.
     double max_stance_fraction = 0.3;
     // Loading rate: mean slope between these fractions of the impact peak on
-    // the rising edge (analysis.md: 20 % and 80 %).
+    // the rising edge (docs/analysis.md: 20 % and 80 %).
     double loading_low_fraction = 0.2;
     double loading_high_fraction = 0.8;
 };
@@ -60,13 +60,13 @@ struct OnOffParams {
 };
 
 struct PeriodicityTolerances {
-    // optimization.md eps_theta / eps_omega: a segment within these contributes zero.
+    // docs/optimization.md eps_theta / eps_omega: a segment within these contributes zero.
     double angle_deg = 3.0;
     double velocity_deg_s = 20.0;
 };
 
 struct WholeBodyEnergyRates {
-    // model.md 6 / analysis.md: resting rate and arm-swing rate, W per kg of
+    // model.md 6 / docs/analysis.md: resting rate and arm-swing rate, W per kg of
     // body mass (model file energetics.resting_rate, energetics.arm_swing_rate).
     double resting_w_per_kg = 1.13;
     double arm_swing_w_per_kg = 0.76;
@@ -165,7 +165,7 @@ struct Rmse {
 Rmse rmse(const Curve& sim, const Curve& ref_mean, double stride_sd);
 Rmse rmse(const Curve& sim, const ReferenceCurve& ref);
 
-// analysis.md: ZLCC = sum (x_i - x_mean)(y_i - y_mean) /
+// docs/analysis.md: ZLCC = sum (x_i - x_mean)(y_i - y_mean) /
 //   sqrt(sum (x_i - x_mean)^2 sum (y_i - y_mean)^2); NaN if either is constant.
 double zeroLagCrossCorrelation(const Curve& x, const Curve& y);
 
@@ -185,10 +185,10 @@ StrideKinematics strideKinematics(double step_com_dx_m, double step_time_s);
 
 struct MetabolicCost {
     double power_w = kNaN;            // E_muscles / t_step + (resting + arm swing) m
-    double power_w_per_kg = kNaN;     // power_w / m (analysis.md's P)
+    double power_w_per_kg = kNaN;     // power_w / m (docs/analysis.md's P)
     double cost_of_transport = kNaN;  // P / v, J / (m kg)
 };
-// analysis.md: P = (E_muscles + (r_rest + r_arm) m t_step) / t_step per kg;
+// docs/analysis.md: P = (E_muscles + (r_rest + r_arm) m t_step) / t_step per kg;
 // CoT = P / v with v = step distance / t_step.
 MetabolicCost metabolicCost(double muscle_energy_step_j, double body_mass_kg, double step_time_s,
                             double step_distance_m, const WholeBodyEnergyRates& rates = {});
@@ -212,7 +212,7 @@ struct Periodicity {
     std::vector<double> velocity_errors_deg_s;  // final mirrored - initial, per segment
     // Sums of the squared errors of the segments outside the tolerance (a
     // segment within it contributes zero; one outside contributes its whole
-    // squared error, as optimization.md states).
+    // squared error, as docs/optimization.md states).
     double eps_theta = 0.0;
     double eps_omega = 0.0;
     bool ok = true;  // every segment within both tolerances

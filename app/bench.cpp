@@ -24,6 +24,7 @@
 #include "app/commands.h"
 #include "common/input_error.h"
 #include "simulate/compare.h"
+#include "simulate/momentum_balance.h"
 #include "simulate/run.h"
 
 namespace {
@@ -175,6 +176,12 @@ int benchCommand(const std::vector<std::string>& args) {
     }
     BenchConfig reference = makeConfig("reference", sol, rkMerson(referenceAccuracy));
     timedRun(reference, sol);
+    // The whole-body momentum balance of the step (docs/simulation.md), for
+    // the fast configuration and RK-Merson at 1e-6.
+    BenchConfig tight = makeConfig("rk_merson 1e-6", sol, rkMerson(1e-6));
+    timedRun(tight, sol);
+    const stride::MomentumBalance mbFast = stride::momentumBalance(*fast.model, fast.last);
+    const stride::MomentumBalance mbTight = stride::momentumBalance(*tight.model, tight.last);
 
     const Analyzed ref = analyze(reference, sol);
     const Analyzed base = analyze(baseline, sol);
@@ -225,13 +232,22 @@ int benchCommand(const std::vector<std::string>& args) {
                 r1 / r0, threads2, threadRounds, *ratioMin, *ratioMax, two, one);
     std::printf("worst angle: %s (%.4f deg RMS), worst GRF: %s (%.4f BW RMS)\n", dFast.worstAngle.c_str(),
                 dFast.maxAngleRmsDeg, dFast.worstGrf.c_str(), dFast.maxGrfRmsBW);
+    std::printf("\nmomentum balance over the step (GRF + arm impulse - m g t vs m dv_CoM; band 3 %% of braking):\n");
+    for (const auto& [label, b] : {std::pair<const char*, const stride::MomentumBalance&>{"fast", mbFast},
+                                   std::pair<const char*, const stride::MomentumBalance&>{"rk_merson 1e-6", mbTight}})
+        std::printf("  %-15s x %+.4f N s (%.2f %% of braking %.2f N s), y %+.4f N s (%.2f %% of %.1f N s)%s\n",
+                    label, b.errorX, 100 * b.relativeX, b.brakingImpulse, b.errorY, 100 * b.relativeY,
+                    b.grfImpulseY, b.relativeX > 0.03 || b.relativeY > 0.03 ? "  ABOVE THE BAND" : "");
     if (json) {
         std::printf("{\"sim_seconds\": %.6g, \"baseline_realtime_factor\": %.6g, \"realtime_factor\": %.6g, "
                     "\"speedup_vs_baseline\": %.6g, \"threads2_throughput_ratio\": %.6g, "
                     "\"max_angle_rms_error_deg\": %.6g, \"max_grf_rms_error_bw\": %.6g, "
-                    "\"speed_rel_error\": %.6g, \"cot_rel_error\": %.6g}\n",
+                    "\"speed_rel_error\": %.6g, \"cot_rel_error\": %.6g, "
+                    "\"momentum_error_x_rel\": %.6g, \"momentum_error_y_rel\": %.6g, "
+                    "\"momentum_error_x_rel_rk_merson_1e-6\": %.6g, \"momentum_error_y_rel_rk_merson_1e-6\": %.6g}\n",
                     simSeconds, r0, r1, r1 / r0, threads2, dFast.maxAngleRmsDeg, dFast.maxGrfRmsBW,
-                    dFast.speedRelative, dFast.cotRelative);
+                    dFast.speedRelative, dFast.cotRelative, mbFast.relativeX, mbFast.relativeY,
+                    mbTight.relativeX, mbTight.relativeY);
     }
     return 0;
 }

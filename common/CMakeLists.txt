@@ -11,7 +11,7 @@ target_link_libraries(stride_common PUBLIC yaml-cpp PRIVATE ${CMAKE_DL_LIBS})
 # What every user of stride's headers needs, carried by every stride target:
 # C++17 (Simbody 3.7's headers fail as C++20) and, for the installed targets,
 # no NDEBUG (Debian's Simbody is built without it, and State's layout depends
-# on it; simbody-notes.md). -UNDEBUG comes after the build type's -DNDEBUG on
+# on it; docs/simbody-notes.md). -UNDEBUG comes after the build type's -DNDEBUG on
 # the compiler's command line, so it wins in any consumer's directory scope.
 # (The build tree strips -DNDEBUG itself, see the top-level CMakeLists.txt.)
 target_compile_features(stride_common PUBLIC cxx_std_17)

@@ -1,5 +1,5 @@
 // Human reference data over one stride, in the 101-point layout of
-// data/reference/ (../shared/data/README.md): one row per percent of the
+// data/reference/ (data/README.md): one row per percent of the
 // stride, 0 % = right heel strike, 100 % = the next one.
 //
 // Reference file (ReferenceData):

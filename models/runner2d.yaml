@@ -220,7 +220,7 @@ energetics:
   resting_rate: 1.13          # [W/kg body mass]
   arm_swing_rate: 0.76        # [W/kg body mass]
 
-# How a step is simulated (simulation.md).
+# How a step is simulated (docs/simulation.md).
 simulation:
   # ros2: stride's linearly implicit W-method (simulate/ros2_integrator.h),
   # about 30x faster than rk_merson at 1e-3 and within 0.1 deg and 0.02 BW of a

@@ -3,7 +3,7 @@
 #   model_changes: [{transform: NAME, file: ../../models/transforms.yaml}]
 # File names inside a transform are relative to this file.
 
-# Virtual aging (studies.md, study 3), applied to every muscle of the default
+# Virtual aging (docs/studies.md, study 3), applied to every muscle of the default
 # model (runner2d.yaml):
 # - Fo -30 %: PCSA -20 % and specific tension -12.5 % (0.8 x 0.875 = 0.7);
 #   muscle mass = rho PCSA Lo falls with PCSA;

@@ -285,7 +285,7 @@ void buildHillMuscles(const Config& element, BuildContext& ctx) {
             if (!c.isAngle) where.fail("a muscle path crosses joint angles; '" + c.name + "' is not one");
             coords.push_back({c.name, c.body, c.mobilizerQ, c.userSign, c.q, c.u});
         }
-        // The left side runs the right side's pattern half a stride later (simulation.md 1).
+        // The left side runs the right side's pattern half a stride later (docs/simulation.md 1).
         const double phaseShift = side == "l" ? 0.5 : 0.0;
         auto* muscle = new HillMuscle(def.name, side, def.pcsa, def.parameters, def.path,
                                       std::move(coords), ctx.matter, forces, ctx.controls,

@@ -62,7 +62,7 @@ void buildJointTorqueActuators(const Config& element, BuildContext& ctx) {
             act.userSign = c.userSign;
             act.u = c.u;
             act.channel = ctx.model.channelFor(group);
-            act.phaseShift = side == "l" ? 0.5 : 0.0;  // as the muscles (simulation.md 1)
+            act.phaseShift = side == "l" ? 0.5 : 0.0;  // as the muscles (docs/simulation.md 1)
             actuators.push_back(act);
         }
     }

@@ -1,5 +1,5 @@
 // Objectives and penalties: f = sum of weight * raw / scale over the terms of
-// an experiment file's `cost:` list (optimization.md 2). One term per file in
+// an experiment file's `cost:` list (docs/optimization.md 2). One term per file in
 // optimize/objectives/, each registered under its YAML `type:` (as Moco's
 // goals: a weight, a scale and a few options, nothing else).
 #pragma once

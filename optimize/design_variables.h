@@ -1,5 +1,5 @@
 // The decision vector of a problem: each entry a named quantity of the
-// solution file, scaled to [0, 1] between its bounds (optimization.md 1).
+// solution file, scaled to [0, 1] between its bounds (docs/optimization.md 1).
 #pragma once
 #include <functional>
 #include <string>

@@ -31,7 +31,7 @@ struct FailureCost {
 // every failure.
 double belowFailures(double completedCost, const FailureCost& f);
 
-// The bound rule (optimization.md 1): when the optimum of a variable that
+// The bound rule (docs/optimization.md 1): when the optimum of a variable that
 // stands for a physical choice sits above `threshold` times its upper bound,
 // widen its bounds and optimize again from that optimum, at most `maxRepeats`
 // times. Repeat k bounds the variable to centre +- (half + k widenSd sd),

@@ -1,6 +1,6 @@
 // The runner problem as a CandidateEvaluator: x -> solution -> one simulated
 // step -> measures -> weighted cost terms. Each worker thread owns one, with
-// its own Simbody System (simbody-notes.md).
+// its own Simbody System (docs/simbody-notes.md).
 #pragma once
 #include <memory>
 

@@ -9,6 +9,7 @@ add_library(stride_simulate
   output_files.cpp
   run.cpp
   compare.cpp
+  momentum_balance.cpp
 )
 target_include_directories(stride_simulate PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(stride_simulate PUBLIC stride_model stride_analysis stride_common

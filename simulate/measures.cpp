@@ -262,7 +262,7 @@ std::string num(double v) {
 
 std::string summaryYaml(const Measures& m) {
     std::ostringstream o;
-    o << "# stride simulate: measures of one simulated stride (analysis.md); units in the key names\n";
+    o << "# stride simulate: measures of one simulated stride (docs/analysis.md); units in the key names\n";
     o << "status: " << m.status << "\n";
     if (!m.reason.empty()) o << "reason: \"" << m.reason << "\"\n";
     o << "end_time_s: " << num(m.endTime) << "\n";

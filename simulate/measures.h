@@ -1,4 +1,4 @@
-// Every per-simulation measure of analysis.md, computed from a simulated step
+// Every per-simulation measure of docs/analysis.md, computed from a simulated step
 // and its stride; written as summary.yaml.
 #pragma once
 #include <map>
@@ -47,7 +47,7 @@ struct Measures {
     double peakKneeContactBW = analysis::kNaN;
     SegmentPeriodicity periodicity;
     double passiveMomentIntegral = 0;   // sum over joints of integral M^2 dt over the step [N^2 m^2 s]
-    // Optimality criteria over the step (optimization.md).
+    // Optimality criteria over the step (docs/optimization.md).
     double minAct = analysis::kNaN;     // (1/t_f) sum integral a^2 dt
     double minStress = analysis::kNaN;  // (1/t_f) sum integral (F/PCSA)^2 dt [(N/cm^2)^2]
     double minCot = analysis::kNaN;     // E_mus / (m dx) [J/(m kg)]

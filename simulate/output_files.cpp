@@ -17,7 +17,7 @@ Table statesTable(const RunnerModel& model, const StepResult& step) {
         t.columns.push_back("/forceset/" + m->name() + "/activation");
         t.columns.push_back("/forceset/" + m->name() + "/fiber_length");
     }
-    for (const auto& s : step.samples) {
+    for (const auto& s : step.fileRows()) {
         std::vector<double> row;
         row.reserve(t.columns.size());
         row.push_back(s.t);
@@ -39,12 +39,12 @@ Table outputsTable(const RunnerModel& model, const StepSimulator& sim, const Ste
                          "contact force of model " + model.name());
     t.columns = {"time", "com_x", "com_y", "com_vx", "com_vy"};
     for (const auto& n : sim.outputNames()) t.columns.push_back(n);
-    const bool knee = !step.samples.empty() && step.samples.front().kneeContact.size() == 2;
+    const bool knee = !step.fileRows().empty() && step.fileRows().front().kneeContact.size() == 2;
     if (knee) {
         t.columns.push_back("knee_r.contact_force");
         t.columns.push_back("knee_l.contact_force");
     }
-    for (const auto& s : step.samples) {
+    for (const auto& s : step.fileRows()) {
         std::vector<double> row = {s.t, s.comX, s.comY, s.comVx, s.comVy};
         row.insert(row.end(), s.outputs.begin(), s.outputs.end());
         if (knee) row.insert(row.end(), s.kneeContact.begin(), s.kneeContact.end());

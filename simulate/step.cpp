@@ -11,6 +11,13 @@
 
 namespace stride {
 
+// One accepted step of the integrator: its time, y and ydot (for the cubic
+// Hermite interpolant between two of them).
+struct StepPoint {
+    double t = 0;
+    SimTK::Vector y, ydot;
+};
+
 const char* statusName(StepStatus s) {
     switch (s) {
         case StepStatus::Ok: return "ok";
@@ -122,6 +129,19 @@ Sample interpolateSample(const Sample& a, const Sample& b, double t) {
                    &Sample::kneeContact, &Sample::outputs})
         lerpInto(a.*m, b.*m, w, s.*m);
     return s;
+}
+
+// y at time t between two accepted steps (a.t <= t <= b.t): the cubic Hermite
+// interpolant of y and ydot at both ends, third order, above the second order
+// of ros2 and within its local error.
+void hermiteInto(const StepPoint& a, const StepPoint& b, double t, SimTK::Vector& y) {
+    const double h = b.t - a.t;
+    y = a.y;
+    if (h <= 0) return;
+    const double x = (t - a.t) / h, x2 = x * x, x3 = x2 * x;
+    const double h00 = 2 * x3 - 3 * x2 + 1, h10 = x3 - 2 * x2 + x, h01 = -2 * x3 + 3 * x2, h11 = x3 - x2;
+    for (int i = 0; i < y.size(); ++i)
+        y[i] = h00 * a.y[i] + h10 * h * a.ydot[i] + h01 * b.y[i] + h11 * h * b.ydot[i];
 }
 
 }  // namespace
@@ -318,6 +338,26 @@ void StepSimulator::record(const SimTK::State& s, Detail detail, Sample& out) co
     }
 }
 
+void StepSimulator::realizeRows(const std::vector<StepPoint>& points, StepResult& r) const {
+    if (points.empty()) return;
+    // A working copy of the integrator's state (its discrete variables, the
+    // controls, do not change during a step), set to each row's time and y.
+    SimTK::State st = r.initialState;
+    std::size_t j = 0;
+    r.realized.reserve(r.samples.size());
+    for (const Sample& row : r.samples) {
+        while (j + 1 < points.size() && points[j + 1].t < row.t) ++j;
+        st.setTime(row.t);
+        if (j + 1 >= points.size() || std::fabs(points[j].t - row.t) < 1e-12)
+            st.updY() = points[j].y;
+        else
+            hermiteInto(points[j], points[j + 1], row.t, st.updY());
+        model_.system().realize(st, SimTK::Stage::Dynamics);
+        r.realized.emplace_back();
+        record(st, Detail::Full, r.realized.back());
+    }
+}
+
 StepResult StepSimulator::simulate(const Solution& sol, Detail detail) const {
     SimTK::State s;
     std::string reason;
@@ -431,10 +471,15 @@ StepResult StepSimulator::simulateFrom(const SimTK::State& initial, double durat
             return true;
         };
         std::vector<Sample> recorded;
+        std::vector<StepPoint> points;  // Detail::Full: y and ydot at every accepted step
+        auto keepPoint = [&](const SimTK::State& st) {
+            if (detail == Detail::Full) points.push_back({st.getTime(), st.getY(), st.getYDot()});
+        };
         try {
             ros2.initialize(s);
             recorded.emplace_back();
             record(ros2.state(), detail, recorded.back());
+            keepPoint(ros2.state());
             while (ros2.time() < r.targetTime - 1e-12) {
                 if (flightStep > settings_.maxStep)
                     ros2.setMaxStep(feetClear(ros2.state()) ? flightStep : settings_.maxStep);
@@ -443,6 +488,7 @@ StepResult StepSimulator::simulateFrom(const SimTK::State& initial, double durat
                 if (!check(ros2.state())) break;
                 recorded.emplace_back();
                 record(ros2.state(), detail, recorded.back());
+                keepPoint(ros2.state());
             }
         } catch (const std::exception& e) {
             integratorFailed(e);
@@ -460,6 +506,7 @@ StepResult StepSimulator::simulateFrom(const SimTK::State& initial, double durat
                 r.samples.push_back(interpolateSample(recorded[j], recorded[j + 1], tk));
             r.samples.back().t = tk;
         }
+        if (detail == Detail::Full) realizeRows(points, r);
         r.endTime = ros2.time();
         r.finalState = ros2.state();
         r.integratorSteps = ros2.stepsTaken();

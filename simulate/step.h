@@ -34,7 +34,18 @@ struct StepResult {
     std::string reason;                       // why it stopped early, if it did
     double endTime = 0;                       // time reached [s]
     double targetTime = 0;                    // T/2 (or T in full-stride mode)
+    // The grid rows the measures are computed from: recorded at the
+    // integrator's steps and interpolated linearly onto the grid (the cheap
+    // path, docs/simulation.md "Outputs and states").
     std::vector<Sample> samples;
+    // Detail::Full with the ros2 integrators: the same grid rows, each the
+    // model realized at the state interpolated there (cubic Hermite in y from
+    // the steps' y and ydot), so every output is the model's at that row's
+    // state and time. Empty otherwise (Simbody's integrators already stop at
+    // each grid time and samples are realized there).
+    std::vector<Sample> realized;
+    // The rows the output files hold: realized if there are any, else samples.
+    const std::vector<Sample>& fileRows() const { return realized.empty() ? samples : realized; }
     SimTK::State initialState, finalState;
     long integratorSteps = 0;
     long stepsAttempted = 0;
@@ -43,10 +54,11 @@ struct StepResult {
     bool ok() const { return status == StepStatus::Ok; }
 };
 
-enum class Detail { Cost, Full };  // Full adds knee contact forces and every output
+enum class Detail { Cost, Full };
+struct StepPoint;  // an accepted integrator step (t, y, ydot), step.cpp  // Full adds knee contact forces and every output
 
 // Simulates steps of one model; owns no System (the model does). Use one per
-// thread, each with its own RunnerModel (simbody-notes.md: Systems are not
+// thread, each with its own RunnerModel (docs/simbody-notes.md: Systems are not
 // shareable across threads).
 class StepSimulator {
 public:
@@ -69,6 +81,8 @@ public:
 
 private:
     void record(const SimTK::State& s, Detail detail, Sample& out) const;
+    // Fills r.realized from r.samples' times and the accepted steps' points.
+    void realizeRows(const std::vector<StepPoint>& points, StepResult& r) const;
     const RunnerModel& model_;
     SimulationSettings settings_;
     std::vector<std::string> outputNames_;

@@ -1,5 +1,5 @@
 // Eigen only here: Eigen and `using namespace SimTK` do not mix in one
-// translation unit (simbody-notes.md), and this module's headers stay free of both.
+// translation unit (docs/simbody-notes.md), and this module's headers stay free of both.
 #include "stability/floquet.h"
 
 #include <Eigen/Dense>

@@ -1,6 +1,6 @@
 // Runs independent jobs on a few worker threads. Each worker has an index
 // (0..threads-1) so that it can use an object of its own (a Simbody System is
-// not shareable across threads, simbody-notes.md); jobs are handed out one at
+// not shareable across threads, docs/simbody-notes.md); jobs are handed out one at
 // a time, since simulations differ in cost.
 #pragma once
 #include <cstddef>

@@ -244,7 +244,7 @@ TEST(ImpactPeak, NoDistinctPeakGivesNaNAndAFlag) {
 }
 
 // Law: P = E / t_step + (1.13 + 0.76) m, per kg; CoT = P / v. With the
-// whole-body rates set to zero, CoT = E / (m dx) (optimization.md MinCoT).
+// whole-body rates set to zero, CoT = E / (m dx) (docs/optimization.md MinCoT).
 TEST(Energetics, MetabolicPowerAndCostOfTransport) {
     const double E = 150.0, m = 70.0, tStep = 0.36, dx = 1.26;  // 3.5 m/s
     const auto c = an::metabolicCost(E, m, tStep, dx);

@@ -320,9 +320,9 @@ TEST(MusclePhysics, MomentArmsAreMinusPathGradient) {
 // lengths of the source model (also scaled) to within the fit's residual.
 TEST(MusclePhysics, ShippedPathsMatchSampledGeometry) {
     const std::string csv =
-        std::string(STRIDE_SOURCE_DIR) + "/../shared/data/geometry/mtlength_samples_gait10dof18musc_2015.csv";
+        std::string(STRIDE_SOURCE_DIR) + "/data/geometry/mtlength_samples_gait10dof18musc_2015.csv";
     std::ifstream in(csv);
-    if (!in) GTEST_SKIP() << "no sample file " << csv;
+    ASSERT_TRUE(in) << "the project ships " << csv;
     const std::vector<std::pair<std::string, std::string>> muscles = {
         {"ILP", "iliopsoas_r"}, {"GLU", "glut_max_r"}, {"VAS", "vasti_r"},
         {"BF", "bifemsh_r"},    {"TA", "tib_ant_r"},   {"SOL", "soleus_r"},

@@ -1,4 +1,4 @@
-// The optimization problem (optimization.md 1-2): objectives and penalties on
+// The optimization problem (docs/optimization.md 1-2): objectives and penalties on
 // synthetic cases with known answers, the criteria of computeMeasures on
 // synthetic samples, the decision-vector scaling, and the failure cost of the
 // runner evaluator.

@@ -1,6 +1,6 @@
 // `stride optimize` on the real runner model: the result does not depend on
 // the thread count, and a run stopped at a checkpoint and resumed ends exactly
-// like one that was never interrupted (optimization.md 3).
+// like one that was never interrupted (docs/optimization.md 3).
 #include <gtest/gtest.h>
 
 #include <filesystem>

@@ -21,13 +21,8 @@ namespace refvar = stride::refvar;
 
 namespace {
 
-// The shipped reference folder: the shared data until the project copies it
-// into data/reference/.
+// A file of the project's shipped reference folder, data/reference/.
 std::string referenceFile(const std::string& name) {
-    for (const std::string& dir : {std::string(STRIDE_SOURCE_DIR) + "/../shared/data/reference/",
-                                  std::string(STRIDE_SOURCE_DIR) + "/data/reference/"}) {
-        if (fs::exists(dir + name)) return dir + name;
-    }
     return std::string(STRIDE_SOURCE_DIR) + "/data/reference/" + name;
 }
 

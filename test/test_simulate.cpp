@@ -1,4 +1,4 @@
-// The simulation layer (simulation.md, analysis.md): the stride by symmetry,
+// The simulation layer (docs/simulation.md, docs/analysis.md): the stride by symmetry,
 // the left-right mirror of a whole simulated step, falls, reproducible output
 // files, the measures of computeMeasures on synthetic steps with known answers,
 // and exact solution-file round trips.
@@ -21,6 +21,7 @@
 #include "common/config.h"
 #include "common/reference_data.h"
 #include "simulate/measures.h"
+#include "simulate/momentum_balance.h"
 #include "simulate/output_files.h"
 #include "simulate/run.h"
 #include "simulate/solution.h"
@@ -54,7 +55,7 @@ std::string mirrorName(const std::string& n) {
 
 // ------------------------------------------------------------ the stride by symmetry
 
-// Law (simulation.md 4): X_right(t + T/2) = X_left(t) for t in [0, T/2]. For a
+// Law (docs/simulation.md 4): X_right(t + T/2) = X_left(t) for t in [0, T/2]. For a
 // periodic gait with right(t) = sin(2 pi t/T) and left(t) = right(t + T/2), the
 // reconstructed right-leg curve is sin(2 pi tau/T) over the WHOLE stride, so it
 // is continuous at 50 % (a wrong mapping, e.g. the right leg repeated, gives
@@ -260,7 +261,7 @@ TEST(Simulate, LeftRightSwappedTwinGivesTheMirroredStep) {
 
 // ------------------------------------------------------------ falls
 
-// Law (simulation.md 3): a model that falls stops early and reports it; an
+// Law (docs/simulation.md 3): a model that falls stops early and reports it; an
 // early stop is a normal result with the time reached. Zero excitation and a
 // trunk already tilted 35 deg and rotating at 400 deg/s: the trunk passes the
 // 45 deg fall limit after about 25 ms.
@@ -323,6 +324,142 @@ TEST(Simulate, SameSolutionTwiceGivesByteIdenticalFiles) {
         EXPECT_TRUE(x == y) << f << " differs between two runs of the same solution";
     }
     for (const auto& d : dirs) std::filesystem::remove_all(d);
+}
+
+// The output files are the model at their rows (docs/simulation.md, "Outputs
+// and states"): a row of states.sto, set into the model at that row's time and
+// realized, gives that row of outputs.sto (every force-element output and the
+// centre of mass) to 1e-9, with the default integrator, whose steps do not
+// fall on the grid. The tables are the files' numbers before printing.
+TEST(Simulate, EveryOutputsRowIsTheModelsOutputsAtThatRowsState) {
+    const Solution sol = Solution::loadFile(fixtureSolutionPath());
+    SimulationRun run = simulateSolution(sol, {}, Detail::Full);
+    ASSERT_EQ(run.step.status, StepStatus::Ok) << run.step.reason;
+    ASSERT_EQ(run.simulator->settings().integrator, "ros2");
+    ASSERT_FALSE(run.step.realized.empty()) << "the default integrator must realize its rows";
+    const RunnerModel& m = *run.model;
+    const Table states = statesTable(m, run.step);
+    const Table outputs = outputsTable(m, *run.simulator, run.step);
+    ASSERT_EQ(states.rows.size(), outputs.rows.size());
+    const std::size_t nq = m.coordinates().size(), nm = m.muscles().size();
+    ASSERT_EQ(static_cast<int>(2 * nq + 2 * nm), m.defaultState().getNY())
+        << "states.sto must hold the whole state";
+    const std::size_t n = states.rows.size();
+    std::size_t checked = 0;
+    for (std::size_t k : {n / 7, n / 3, n / 2, (2 * n) / 3, n - 2}) {
+        const std::vector<double>& row = states.rows[k];
+        SimTK::State st = m.defaultState();
+        m.controls().upd(st) = sol.controlsFor(m);
+        st.setTime(row[0]);
+        for (std::size_t i = 0; i < nq; ++i) {
+            st.updQ()[m.coordinates()[i].q] = row[1 + i];
+            st.updU()[m.coordinates()[i].u] = row[1 + nq + i];
+        }
+        for (std::size_t i = 0; i < nm; ++i) {
+            m.muscles()[i]->setActivation(st, row[1 + 2 * nq + 2 * i]);
+            m.muscles()[i]->setFiberLength(st, row[2 + 2 * nq + 2 * i]);
+        }
+        m.system().realize(st, SimTK::Stage::Dynamics);
+        std::vector<double> expected = {row[0]};
+        const SimTK::Vec3 com = m.matter().calcSystemMassCenterLocationInGround(st);
+        const SimTK::Vec3 vcom = m.matter().calcSystemMassCenterVelocityInGround(st);
+        expected.insert(expected.end(), {com[0], com[1], vcom[0], vcom[1]});
+        for (const auto* o : m.outputs()) o->outputValues(st, expected);
+        const std::vector<double>& got = outputs.rows[k];
+        ASSERT_GE(got.size(), expected.size());
+        for (std::size_t c = 0; c < expected.size(); ++c) {
+            EXPECT_NEAR(got[c], expected[c], 1e-9 * std::max(1.0, std::fabs(expected[c])))
+                << outputs.columns[c] << " at t = " << row[0];
+        }
+        ++checked;
+    }
+    EXPECT_EQ(checked, 5u);
+}
+
+// The cheap path's error (docs/simulation.md, "Outputs and states"): the
+// measures come from rows recorded at the integrator's steps and interpolated
+// linearly onto the grid, not from the realized rows. On study 1's MinAct
+// result (a steady, periodic step) the measures of the two differ by less
+// than the bounds the documentation states; the rows themselves differ a lot
+// at the heel-strike transients (the test could not fail otherwise).
+TEST(Simulate, CheapPathMeasuresStayWithinTheirDocumentedErrors) {
+    const Solution sol = Solution::loadFile(sourcePath("studies/study1/results/minact/best.yaml"));
+    SimulateOptions o;
+    o.referenceFile = sourcePath("data/reference/running_3.5ms_4subjects_mean_sd.csv");
+    SimulationRun run = simulateSolution(sol, o, Detail::Full);
+    ASSERT_EQ(run.step.status, StepStatus::Ok) << run.step.reason;
+    ASSERT_EQ(run.step.realized.size(), run.step.samples.size());
+    const bool full = run.simulator->settings().fullStride;
+    StepResult realized = run.step;
+    realized.samples = run.step.realized;
+    const StrideTable stride = buildStrideTable(*run.model, realized, sol.strideDuration, full);
+    const ReferenceData ref = ReferenceData::load(o.referenceFile);
+    MeasureOptions mo;
+    mo.reference = &ref;
+    const Measures exact = computeMeasures(*run.model, realized, sol.strideDuration, full, stride, mo);
+    const Measures& cheap = run.measures;
+    auto rel = [](double a, double b) { return std::fabs(a - b) / std::max(1e-12, std::fabs(b)); };
+    std::printf("cheap path vs realized rows: CoT %.2e, MinAct %.2e, MinStress %.2e, peak vGRF %.2e (relative); "
+                "eps_grf %.4f vs %.4f, RMSE mean %.3f vs %.3f SD, stance %.4f vs %.4f\n",
+                rel(cheap.costOfTransport, exact.costOfTransport), rel(cheap.minAct, exact.minAct),
+                rel(cheap.minStress, exact.minStress), rel(cheap.peakVgrfBW, exact.peakVgrfBW),
+                cheap.grfImpulseImbalance, exact.grfImpulseImbalance, cheap.rmseMeanSd, exact.rmseMeanSd,
+                cheap.stanceFraction, exact.stanceFraction);
+    EXPECT_EQ(cheap.speed, exact.speed);  // the first and last rows are steps of the integrator
+    EXPECT_LT(rel(cheap.costOfTransport, exact.costOfTransport), 1e-3);
+    EXPECT_LT(rel(cheap.minAct, exact.minAct), 1e-3);
+    EXPECT_LT(rel(cheap.minStress, exact.minStress), 2e-3);
+    EXPECT_LT(rel(cheap.peakVgrfBW, exact.peakVgrfBW), 1e-2);
+    EXPECT_LT(std::fabs(cheap.grfImpulseImbalance - exact.grfImpulseImbalance), 0.03);
+    EXPECT_LT(std::fabs(cheap.rmseMeanSd - exact.rmseMeanSd), 0.15);
+    EXPECT_LT(std::fabs(cheap.stanceFraction - exact.stanceFraction), 2e-3);
+    double worst = 0;
+    for (std::size_t k = 0; k < run.step.samples.size(); ++k)
+        for (std::size_t f = 0; f < run.step.samples[k].footForce.size(); ++f)
+            worst = std::max(worst, (run.step.samples[k].footForce[f] - run.step.realized[k].footForce[f]).norm());
+    std::printf("largest foot-force difference between the rows: %.3g BW\n", worst / run.model->bodyWeight());
+    EXPECT_GT(worst, 0.05 * run.model->bodyWeight());
+}
+
+// Newton's second law for the whole body over the step, both directions: the
+// GRF impulse (trapezoid rule over the grid rows, as the measures take it)
+// plus the arm-swing impulse minus m g t equals m times the change of the
+// CoM velocity. What is left is integration and quadrature error
+// (docs/simulation.md "Momentum balance"):
+// - RK-Merson at 1e-6: the quadrature of the 1 ms rows only, so rows four
+//   times closer leave at most a quarter of it (the trapezoid rule is second
+//   order; measured 0.19 -> 0.024 N s);
+// - both integrators stay below the band of the impulse-balance penalty,
+//   3 % of the braking impulse (the default integrator: 1.5 % here).
+TEST(Simulate, MomentumBalanceOfAStepIsWithinTheImpulseBand) {
+    const Solution sol = Solution::loadFile(fixtureSolutionPath());
+    const RunnerModel& m = sharedModel();
+    SimulateOptions merson;
+    merson.integrator = "rk_merson";
+    merson.accuracy = 1e-6;
+    auto balance = [&](const SimulateOptions& o, double sampleInterval) {
+        SimulationSettings set = settingsFor(m, o);
+        if (sampleInterval > 0) set.sampleInterval = sampleInterval;
+        const StepResult step = StepSimulator(m, set).simulate(sol, Detail::Cost);
+        EXPECT_EQ(step.status, StepStatus::Ok) << step.reason;
+        const MomentumBalance b = momentumBalance(m, step);
+        std::printf("%s, rows every %g ms: error x %.4f N s (%.2f %% of braking %.2f N s), y %.4f N s "
+                    "(%.2f %% of %.1f N s)\n", set.integrator.c_str(), 1e3 * set.sampleInterval, b.errorX,
+                    100 * b.relativeX, b.brakingImpulse, b.errorY, 100 * b.relativeY, b.grfImpulseY);
+        return b;
+    };
+    const MomentumBalance tight = balance(merson, 0);
+    const MomentumBalance fine = balance(merson, 2.5e-4);
+    const MomentumBalance fast = balance({}, 0);
+    ASSERT_GT(tight.brakingImpulse, 1.0) << "the step must brake for the law to mean anything";
+    ASSERT_GT(tight.grfImpulseY, 0.5 * tight.gravityImpulse);
+    EXPECT_GT(std::fabs(tight.momentumChangeY), 1.0) << "a momentum change the law had to account for";
+    EXPECT_LT(std::fabs(fine.errorX), 0.25 * std::fabs(tight.errorX) + 0.01);
+    EXPECT_LT(std::fabs(fine.errorY), 0.25 * std::fabs(tight.errorY) + 0.01);
+    for (const MomentumBalance* b : {&tight, &fast}) {
+        EXPECT_LT(b->relativeX, 0.03);
+        EXPECT_LT(b->relativeY, 0.03);
+    }
 }
 
 // Newton's second law for the whole body, vertically: the CoM's vertical
@@ -405,7 +542,7 @@ struct KnownStep {
 }  // namespace
 
 // Speed, stride length and frequency, muscle energy, metabolic power and CoT
-// (analysis.md): v = dx/t_step, SL = 2 dx, SF = 1/T, P = (E + (1.13 + 0.76)
+// (docs/analysis.md): v = dx/t_step, SL = 2 dx, SF = 1/T, P = (E + (1.13 + 0.76)
 // m t_step) / t_step / m, CoT = P / v.
 TEST(StepMeasures, SpeedEnergyAndCostOfTransportOfAKnownStep) {
     KnownStep k;
@@ -437,7 +574,7 @@ TEST(StepMeasures, SpeedEnergyAndCostOfTransportOfAKnownStep) {
     }
 }
 
-// Impact peak and loading rate (analysis.md: mean slope from 20 % to 80 % of
+// Impact peak and loading rate (docs/analysis.md: mean slope from 20 % to 80 % of
 // the impact peak), peak vGRF, toe-off, stance and flight fractions.
 TEST(StepMeasures, ImpactPeakAndLoadingRateOfAKnownVerticalGrf) {
     KnownStep k;
@@ -577,7 +714,7 @@ TEST(SolutionFile, RoundTripsEveryNumberExactly) {
 
 // ------------------------------------------------------------ numerical faults
 //
-// Law (simulation.md 3): a step that cannot start or cannot go on is a result
+// Law (docs/simulation.md 3): a step that cannot start or cannot go on is a result
 // with a status and its reason, never a crash or a hang; a step cap and a
 // wall-time cap bound every simulation.
 

@@ -1,6 +1,6 @@
 // Tracking: OC = sum_i sum_j ((X_sim_ij - X_ref_ij) / SD_i)^2 / (n_var n) over
 // hip, knee, ankle angle and horizontal and vertical GRF at the n = 101 stride
-// points; SD_i is the reference's stride-averaged SD (optimization.md 2).
+// points; SD_i is the reference's stride-averaged SD (docs/optimization.md 2).
 #include "optimize/cost_term.h"
 
 namespace stride {

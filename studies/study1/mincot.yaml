@@ -1,7 +1,7 @@
 # Study 1, performance-based run: MinCoT from the tracking solution with its
 # co-activation lowered (results/tracking_lowact/best.yaml: Miller's tracking +
 # MinAct variant, from stage 4, then per-muscle pattern gains and offsets;
-# periodic and steady under today's integrator), nothing tracked. Miller's 191 decision variables (optimization.md): the 180
+# periodic and steady under today's integrator), nothing tracked. Miller's 191 decision variables (docs/optimization.md): the 180
 # excitation nodes, 7 initial angular speeds, arm swing (2), MTP stiffness and
 # the stride duration; the initial angles and the trunk's initial velocity stay
 # at the start's. (With the trunk velocity free, the first runs from stage 4

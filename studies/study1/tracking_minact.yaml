@@ -1,4 +1,4 @@
-# Study 1, the optional variant (studies.md, Miller mentions it): data tracking
+# Study 1, the optional variant (docs/studies.md, Miller mentions it): data tracking
 # with the MinAct term added, which lowers the co-activation of pure tracking.
 # Pure tracking leaves every excitation that the tracked angles and GRF do not
 # see where the start put it (0.5 at every node; results/tracking_stage4 still

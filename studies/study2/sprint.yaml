@@ -1,12 +1,12 @@
 # Study 2, step 1: the nominal sprint. Maximize speed (MaxSpeed) with the
 # horizontal-impulse penalty eps_grf (GrfImpulse) from a running solution, the
 # periodicity and passive-moment penalties as in study 1, anaerobic energetics
-# (S = 1.0, only the reported CoT depends on it). Bounds as studies.md says:
+# (S = 1.0, only the reported CoT depends on it). Bounds as docs/studies.md says:
 # stride duration within +-1 SD of 1 / (2.10 +- 0.24 Hz), initial forward speed
 # 6.4 +- 0.6 m/s (Miller's female sprinters), posture within +-1 SD of the
 # running heel-strike posture (widened where that SD is below a few degrees).
 #
-# 200 decision variables (optimization.md, "sprinting"; `stride optimize`
+# 200 decision variables (docs/optimization.md, "sprinting"; `stride optimize`
 # reports the count):
 #   180  excitation nodes (9 muscle groups x 20)
 #     7  initial angles: trunk, hip, knee, ankle of both legs
