@@ -20,8 +20,10 @@ REFERENCE = os.path.join(ROOT, "data", "reference", "running_3.5ms_4subjects_mea
 try:
     import numpy as np
     import matplotlib  # noqa: F401
+    import yaml  # noqa: F401
 except ImportError as e:
-    print("plot_study test skipped: %s has no matplotlib/numpy (%s); install python3-matplotlib"
+    print("plot_study test skipped: %s has no matplotlib/numpy/PyYAML (%s); install python3-matplotlib "
+          "python3-yaml"
           % (sys.executable, e))
     sys.exit(77)
 
@@ -100,7 +102,7 @@ class StickFigureKinematics(unittest.TestCase):
             self.assertAlmostEqual((hip[k + 1] - 2 * hip[k] + hip[k - 1]) / dt ** 2, -ps.GRAVITY, places=6)
 
 
-class YamlSubset(unittest.TestCase):
+class YamlReader(unittest.TestCase):
     def test_structures_and_scalars(self):
         text = ("# comment\nstatus: ok  # trailing\nn: 3\nx: -1.5e-3\nk: 5.0e7\nflag: true\nv: .nan\n"
                 "s: \"a: b # c\"\nempty: \"\"\nnested:\n  a: {p: 1, q: [1, 2]}\n  b:\n    - {name: x, at: [0.0, -0.1]}\n"
@@ -126,32 +128,12 @@ class YamlSubset(unittest.TestCase):
             ps.parse_yaml("a: 1\n    b: 2\n", "f.yaml")
         self.assertIn("f.yaml:2", str(e.exception))
 
-    def test_agrees_with_pyyaml_on_the_repository_files(self):
-        try:
-            import yaml
-        except ImportError:
-            self.skipTest("no PyYAML to compare with")
-
-        def norm(v):  # PyYAML (YAML 1.1) reads 5.0e7 as a string; compare numbers as floats
-            if isinstance(v, dict):
-                return {str(k): norm(x) for k, x in v.items()}
-            if isinstance(v, list):
-                return [norm(x) for x in v]
-            if isinstance(v, bool) or v is None:
-                return v
-            if isinstance(v, (int, float)):
-                return "nan" if math.isnan(v) else float(v)
-            try:
-                return norm(float(v))
-            except ValueError:
-                return v
-
-        files = [os.path.join(RESULT, "summary.yaml"), os.path.join(RESULT, "best.yaml"),
-                 os.path.join(ROOT, "models", "runner2d.yaml"), os.path.join(ROOT, "studies", "study1", "tracking.yaml")]
-        for f in files:
-            with open(f) as fh:
-                text = fh.read()
-            self.assertEqual(norm(ps.parse_yaml(text, f)), norm(yaml.safe_load(text)), f)
+    def test_numbers_stride_writes_are_numbers(self):
+        # PyYAML alone (YAML 1.1) reads 5.0e7 and 1e-3 as strings; summaries and solutions hold such numbers.
+        y = ps.parse_yaml("a: 5.0e7\nb: 1e-3\nc: -2E+4\nd: 0.5\ne: '1e-3'\nf: 7\n")
+        self.assertEqual((y["a"], y["b"], y["c"], y["d"]), (5.0e7, 1e-3, -2e4, 0.5))
+        self.assertEqual(y["e"], "1e-3")  # quoted stays a string
+        self.assertIsInstance(y["f"], int)
 
 
 class BadInput(unittest.TestCase):
