@@ -41,7 +41,7 @@ from stride_plots.errors import InputError  # noqa: E402,F401
 from stride_plots.kinematics import (GRAVITY, REF_TRUNK_DEG, Skeleton,  # noqa: E402,F401
                                      reference_pose_series, run_pose_series)
 from stride_plots.muscles import figure_muscles  # noqa: E402,F401
-from stride_plots.readers import (REF_CONTACT_BW, Reference, Run, Summary, Table,  # noqa: E402,F401
+from stride_plots.readers import (REF_CONTACT_BW, EmgOnOff, Reference, Run, Summary, Table,  # noqa: E402,F401
                                   get, named_dirs, number, parse_yaml, read_csv, read_sto,
                                   read_yaml, replace_block, write_table)
 from stride_plots.sticks import draw_stick, figure_sticks  # noqa: E402,F401
@@ -60,6 +60,9 @@ def main(argv=None):
     p.add_argument("--reference-stride-time", type=float, default=None,
                    help="stride time [s] for the reference's flight arc in the stick figures "
                         "(default: the reference header's, else %g)" % REF_STRIDE_TIME_S)
+    p.add_argument("--emg-onoff", metavar="FILE",
+                   help="EMG on/off timing (CSV: pct_stride and one 0/1 column per muscle group) drawn as "
+                        "bars in the muscles figure; the repository ships none (data/README.md)")
     p.add_argument("runs", nargs="+", metavar="NAME=RESULT_DIR")
     a = p.parse_args(argv)
 
@@ -67,7 +70,8 @@ def main(argv=None):
         model = os.path.normpath(a.model)
         runs = parse_runs(a.runs, model)
         ref = Reference(a.reference) if a.reference else None
-        return make_figures(runs, ref, a.out, split_formats(a.formats), None, a.reference_stride_time)
+        emg = EmgOnOff(a.emg_onoff) if a.emg_onoff else None
+        return make_figures(runs, ref, a.out, split_formats(a.formats), None, a.reference_stride_time, emg)
     return run_cli("plot_study", write)
 
 

@@ -136,6 +136,37 @@ class YamlReader(unittest.TestCase):
         self.assertIsInstance(y["f"], int)
 
 
+class EmgOnOffBars(unittest.TestCase):
+    def write(self, rows):
+        fd, path = tempfile.mkstemp(suffix=".csv", prefix="plot_study_emg_")
+        with os.fdopen(fd, "w") as f:
+            f.write("pct_stride,GAS,TA_r\n" + "".join("%d,%s\n" % (k, r) for k, r in enumerate(rows)))
+        self.addCleanup(os.remove, path)
+        return path
+
+    def test_on_intervals_become_bars_in_the_muscles_figure(self):
+        rows = ["%d,%d" % (k < 40, 30 < k < 70) for k in range(101)]
+        emg = ps.EmgOnOff(self.write(rows))
+        self.assertEqual(sorted(emg.on), ["GAS", "TA"])
+        self.assertEqual(int(emg.on["GAS"].sum()), 40)
+        runs = [ps.Run(n, RESULT, c, os.path.join(ROOT, "models", "runner2d.yaml"))
+                for n, c in (("a", "k"), ("b", "r"))]
+        fig = ps.figure_muscles(runs, emg)
+        bars = [c for ax in fig.axes for c in ax.collections if type(c).__name__ == "BrokenBarHCollection"
+                or "PolyCollection" in type(c).__name__]
+        self.assertEqual(len(bars), 2 * len(runs))  # GAS and TA, in every run's column
+        groups = [n for n in runs[0].stride.names if n.endswith("_r_excitation")]
+        self.assertEqual(len(fig.axes), len(groups) * len(runs))  # one column per run
+        ps.plt.close(fig)
+
+    def test_values_outside_0_1_name_file_and_column(self):
+        path = self.write(["%d,1" % (2 if k == 5 else 0) for k in range(101)])
+        with self.assertRaises(ps.InputError) as e:
+            ps.EmgOnOff(path)
+        self.assertIn(path, str(e.exception))
+        self.assertIn("'GAS'", str(e.exception))
+
+
 class BadInput(unittest.TestCase):
     def run_main(self, argv):
         err = io.StringIO()

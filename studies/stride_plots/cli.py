@@ -53,8 +53,8 @@ def parse_runs(args, default_model):
     return runs
 
 
-def make_figures(runs, ref, out, formats=("png", "pdf"), default_model=None, ref_stride_time=None):
-    """Writes the four figures; returns the paths written."""
+def make_figures(runs, ref, out, formats=("png", "pdf"), default_model=None, ref_stride_time=None, emg=None):
+    """Writes the four figures; returns the paths written. emg: EMG on/off timing (readers.EmgOnOff)."""
     os.makedirs(out, exist_ok=True)
     _style()
     if ref_stride_time is None:
@@ -64,7 +64,7 @@ def make_figures(runs, ref, out, formats=("png", "pdf"), default_model=None, ref
     skel_ref = Skeleton(read_yaml(model_path), model_path) if ref else None
     written = []
     written += _save(figure_angles_grf(runs, ref), out, "angles_grf", formats)
-    written += _save(figure_muscles(runs), out, "muscles", formats)
+    written += _save(figure_muscles(runs, emg), out, "muscles", formats)
     written += _save(figure_bars(runs, ref), out, "bars", formats)
     written += _save(figure_sticks(runs, ref, skel_ref, ref_stride_time), out, "sticks", formats)
     return written

@@ -260,6 +260,29 @@ def _first_contact_end(pct, fy, threshold):
     return pct[k - 1] + w * (pct[k] - pct[k - 1])
 
 
+class EmgOnOff:
+    """Binary EMG timing over the stride: a CSV with pct_stride and one column per muscle
+    group (0 off, 1 on; a '_r' or '_on' suffix is allowed), as `stride simulate` reads it."""
+
+    def __init__(self, path):
+        self.path, self.name = path, os.path.basename(path)
+        table = read_csv(path)
+        if not table.has("pct_stride"):
+            raise InputError("%s: no column 'pct_stride'" % path)
+        self.pct = table["pct_stride"]
+        self.on = {}
+        for name in table.names:
+            if name == "pct_stride":
+                continue
+            group = re.sub(r"(_r)?(_on|_onoff)?$", "", name)
+            values = table[name]
+            if not np.all((values >= 0) & (values <= 1)):
+                raise InputError("%s: column '%s': on/off values must lie in [0, 1]" % (path, name))
+            self.on[group] = values > 0.5
+        if not self.on:
+            raise InputError("%s: no muscle columns after 'pct_stride'" % path)
+
+
 class Run:
     """One result folder."""
 

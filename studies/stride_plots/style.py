@@ -43,12 +43,24 @@ def _style():
                          "savefig.dpi": 300, "font.family": "DejaVu Sans"})
 
 
+def _compact_png(path):
+    """The PNG as a 256-colour palette image (Pillow, which matplotlib depends on), 300 dpi
+    kept: line art loses nothing visible and the file shrinks about three times."""
+    from PIL import Image
+    with Image.open(path) as im:
+        dpi = im.info.get("dpi", (300, 300))
+        q = im.convert("RGB").quantize(colors=256, method=Image.Quantize.MEDIANCUT, dither=Image.Dither.NONE)
+    q.save(path, optimize=True, dpi=dpi)
+
+
 def _save(fig, out, name, formats):
     written = []
     for fmt in formats:
         path = os.path.join(out, "%s.%s" % (name, fmt))
         # No creation date in the PDF: re-running on the same results gives the same bytes.
         fig.savefig(path, dpi=300, metadata={"CreationDate": None} if fmt == "pdf" else None)
+        if fmt == "png":
+            _compact_png(path)
         written.append(path)
     plt.close(fig)
     return written

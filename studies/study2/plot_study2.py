@@ -41,15 +41,23 @@ import numpy as np  # noqa: E402
 
 # studies/plot_study.py (readers, style, the sprint's figures) imports
 # matplotlib; it is loaded only to draw, so that --fv-points starts fast.
-ps = plt = None
+ps = plt = Line2D = None
 
 
 def _load_plotting():
-    global ps, plt
+    global ps, plt, Line2D
     if ps is None:
         import plot_study
+        from matplotlib.lines import Line2D
         ps, plt = plot_study, plot_study.plt
 
+# optimization.stop_reason values that mean the optimizer's own convergence test stopped it
+# (optimize/optimizer.cpp: toString); "time budget used", "evaluation budget used" and
+# "interrupted" do not.
+CONVERGED_REASONS = ("converged", "target reached")
+# The stride is the step and its mirror image (docs/simulation.md, 4): the right leg's second
+# half is the left leg's step, so the curves of a step that is not exactly periodic jump there.
+SEAM_PCT = 50.0
 MUSCLES = ["ILP", "GLU", "VAS", "BF", "TA", "SOL", "RF", "HAM", "GAS"]
 NOMINAL = {"vmax": 12.0, "a_R": 0.3, "C_ecc": 1.45}   # a_R "from FT": 0.1 + 0.4 FT at FT = 0.5
 SLOPE_FACTOR, BREAK = 2.0, 0.95                         # S_f and the break point (models/runner2d.yaml)
@@ -122,6 +130,12 @@ class Result:
     def value(self, key):
         return ps.number(self.summary, key, self.summary_path)
 
+    def converged(self):
+        """True when the optimization stopped by its convergence test (or a target), False
+        when a budget or an interruption stopped it (optimization.stop_reason)."""
+        reason = ps.get(self.summary, "optimization.stop_reason", self.summary_path, "")
+        return str(reason) in CONVERGED_REASONS
+
     def muscle(self, m, what):  # what: force_fo | velocity_lo_per_s
         column = "%s_r_%s" % (m, what)
         return self.stride[column] if self.stride.has(column) else None
@@ -168,39 +182,71 @@ def sweep_results(directory):
 def figure_sweep_speed(sweeps):
     # One y scale per row, so that a parameter's effect is read against the others'
     # (C_ecc's 0.04 m/s would otherwise fill its panel as vmax's 2.6 m/s fills its).
-    fig, axes = plt.subplots(3, len(sweeps), figsize=(3.2 * len(sweeps), 6.5), squeeze=False, sharey="row")
+    # A run whose optimization did not converge (stopped by its budget) is drawn hollow.
+    fig, axes = plt.subplots(3, len(sweeps), figsize=(3.2 * len(sweeps), 6.8), squeeze=False, sharey="row")
+    color = ps.RUN_COLORS[0]
+    any_open = False
     for col, (symbol, runs) in enumerate(sweeps.items()):
         x = [v for v, _ in runs]
+        done = [r.converged() for _, r in runs]
+        any_open = any_open or not all(done)
         for row, (key, label) in enumerate((("speed_m_per_s", "speed [m/s]"),
                                             ("stride_length_m", "stride length [m]"),
                                             ("stride_frequency_hz", "stride frequency [Hz]"))):
             ax = axes[row][col]
-            ax.plot(x, [r.value(key) for _, r in runs], "o-", color=ps.RUN_COLORS[0])
+            y = [r.value(key) for _, r in runs]
+            ax.plot(x, y, "-", color=color, lw=1.0)
+            for xi, yi, ok in zip(x, y, done):
+                ax.plot([xi], [yi], "o", ms=5.5, color=color, mfc=color if ok else "white", mew=1.3)
             if symbol in NOMINAL:
                 ax.axvline(NOMINAL[symbol] if symbol != "a_R" else 0.3, color="0.8", lw=0.8, ls=":")
             if col == 0:
                 ax.set_ylabel(label)
             if row == 2:
                 ax.set_xlabel(symbol + (" [Lo/s]" if symbol == "vmax" else ""))
-    fig.tight_layout()
+    handles = [Line2D([], [], ls="none", marker="o", color=color, mfc=color, ms=5.5),
+               Line2D([], [], ls="none", marker="o", color=color, mfc="white", ms=5.5, mew=1.3),
+               Line2D([], [], color="0.8", lw=0.8, ls=":")]
+    labels = ["converged", "unconverged (stopped by its budget)", "nominal value"]
+    fig.legend(handles, labels, loc="lower center", ncol=3, frameon=False, bbox_to_anchor=(0.5, 0.0))
+    if any_open:
+        fig.suptitle("Sweeps: every hollow point is an unconverged optimization (summary.yaml "
+                     "optimization.stop_reason)", fontsize=8, color="0.25")
+    fig.tight_layout(rect=(0, 0.05, 1, 0.97 if any_open else 1))
     return fig
 
 
 def figure_cc_profiles(symbol, runs, what, ylabel):
-    fig, axes = plt.subplots(3, 3, figsize=(9, 7), sharex=True)
+    """One panel per muscle, one line per parameter value. Each curve is drawn as its two
+    halves, broken at the mirroring seam (50 %), so that a step that is not exactly periodic
+    shows no false jump inside a line; each run's toe-off is a dashed line in its colour."""
+    fig, axes = plt.subplots(3, 3, figsize=(7.2, 5.8), sharex=True)
     for k, m in enumerate(MUSCLES):
         ax = axes[k // 3][k % 3]
+        ax.axvline(SEAM_PCT, color="0.75", lw=0.8, ls=":", zorder=0)
         for i, (value, r) in enumerate(runs):
             y = r.muscle(m, what)
-            if y is not None:
-                ax.plot(r.pct, y, color=ps.RUN_COLORS[i % len(ps.RUN_COLORS)], lw=1, label="%s = %g" % (symbol, value))
+            if y is None:
+                continue
+            color = ps.RUN_COLORS[i % len(ps.RUN_COLORS)]
+            first = r.pct <= SEAM_PCT
+            ax.plot(r.pct[first], y[first], color=color, lw=1, label="%s = %g" % (symbol, value))
+            ax.plot(r.pct[~first], y[~first], color=color, lw=1)
+            to = r.value("toe_off_fraction")
+            if np.isfinite(to):
+                ax.axvline(100 * to, color=color, lw=0.7, ls="--", alpha=0.8)
         ax.set_title(m, loc="left", fontsize=8)
+        ax.set_xlim(0, 100)
         if k // 3 == 2:
             ax.set_xlabel("% stride")
         if k % 3 == 0:
             ax.set_ylabel(ylabel)
-    axes[0][0].legend(fontsize=6, frameon=False)
-    fig.tight_layout()
+    handles, labels = axes[0][0].get_legend_handles_labels()
+    handles += [Line2D([], [], color="0.3", lw=0.7, ls="--"), Line2D([], [], color="0.75", lw=0.8, ls=":")]
+    labels += ["toe-off (run colour)", "seam: step | mirrored step"]
+    fig.legend(handles, labels, loc="lower center", ncol=min(len(labels), 4), frameon=False, fontsize=6.5,
+               bbox_to_anchor=(0.5, 0.0))
+    fig.tight_layout(rect=(0, 0.1, 1, 1))
     return fig
 
 
