@@ -34,7 +34,11 @@ include(cmake/sanitizers.cmake)  # STRIDE_SANITIZE, STRIDE_FUZZ
 
 option(STRIDE_BUILD_TESTS "Build the test suite" ON)
 # Shared libraries, so that a plugin loaded at run time registers its element
-# and objective types into the same registries as the stride command.
+# and objective types into the same registries as the stride command. The
+# built-in element types register themselves the same way, from static
+# initializers in stride_model (musclemodel/, contact/, passive/); a static
+# build would need that library linked whole (--whole-archive), or a model
+# file fails with "unknown type".
 option(BUILD_SHARED_LIBS "Build stride's libraries as shared libraries" ON)
 set(CMAKE_BUILD_RPATH_USE_ORIGIN ON)
 # Installed: bin/stride finds lib/, the libraries find each other; any prefix.

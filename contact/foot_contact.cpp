@@ -4,7 +4,6 @@
 #include <limits>
 
 #include "model/build_context.h"
-#include "model/builtin_elements.h"
 #include "model/runner_model.h"
 #include "model/state_values.h"
 
@@ -218,6 +217,14 @@ void buildFootContact(const Config& element, BuildContext& ctx) {
 
 }  // namespace
 
-void registerContactElements() { registerForceElement("FootContact", buildFootContact); }
+namespace {
+// This module's element types, registered when the library that holds it is
+// loaded (before main, or when a plugin is opened), as a plugin registers its
+// own: the model builder finds them by type name and calls no module.
+const bool kRegistered = [] {
+    registerForceElement("FootContact", buildFootContact);
+    return true;
+}();
+}  // namespace
 
 }  // namespace stride

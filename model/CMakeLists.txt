@@ -6,7 +6,6 @@ add_library(stride_model
   controls.cpp
   build_context.cpp
   runner_model.cpp
-  builtin_elements.cpp
   model_summary.cpp
   implicit_terms.cpp
 )

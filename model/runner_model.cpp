@@ -5,7 +5,6 @@
 #include <stdexcept>
 
 #include "common/plugins.h"
-#include "model/builtin_elements.h"
 
 namespace stride {
 
@@ -86,9 +85,10 @@ std::unique_ptr<RunnerModel> RunnerModel::build(const Config& root) {
 }
 
 std::unique_ptr<RunnerModel> RunnerModel::buildUnchecked(const Config& root) {
-    registerBuiltinElements();
-    // Plugins register their element types; built-ins first, so a plugin's
-    // type of the same name replaces the built-in one (the last registration wins).
+    // The built-in element types registered themselves when stride_model was
+    // loaded (musclemodel/, contact/, passive/); plugins register theirs now,
+    // so a plugin's type of the same name replaces the built-in one (the last
+    // registration wins).
     loadEnvironmentPlugins();
     loadPlugins(root);
     std::unique_ptr<RunnerModel> m(new RunnerModel());

@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "model/build_context.h"
-#include "model/builtin_elements.h"
 #include "model/controls.h"
 #include "model/runner_model.h"
 #include "model/state_values.h"
@@ -298,11 +297,15 @@ void buildHillMuscles(const Config& element, BuildContext& ctx) {
     }
 }
 
-}  // namespace
-
-void registerMuscleElements() {
+// This module's element types, registered when the library that holds it is
+// loaded (before main, or when a plugin is opened), as a plugin registers its
+// own: the model builder finds them by type name and calls no module.
+const bool kRegistered = [] {
     registerForceElement("HillMuscle", &buildHillMuscles);
     registerJointTorqueActuators();
-}
+    return true;
+}();
+
+}  // namespace
 
 }  // namespace stride

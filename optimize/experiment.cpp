@@ -8,7 +8,6 @@
 #include <map>
 
 #include "common/plugins.h"
-#include "model/builtin_elements.h"
 #include "model/runner_model.h"
 #include "optimize/cost_term.h"
 #include "optimize/model_changes.h"
@@ -21,9 +20,9 @@ Experiment Experiment::loadFile(const std::string& path, const SweepVariant* var
     c.allowOnly({"name", "description", "plugins", "model", "model_changes", "start", "start_excitations",
                  "start_excitation_scale", "reference", "variables", "cost", "failure", "simulation",
                  "optimizer", "budget", "seed", "checkpoint", "sweep", "bound_rule"});
-    // Built-in types first, so that a plugin's type of the same name replaces
-    // the built-in one; then the plugins, before any model or term is made.
-    registerBuiltinElements();
+    // Built-in types first (the element types registered themselves when
+    // stride_model was loaded), so that a plugin's type of the same name
+    // replaces the built-in one; then the plugins, before any model or term is made.
     registerBuiltinCostTerms();
     loadEnvironmentPlugins();
     loadPlugins(c);

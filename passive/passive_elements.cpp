@@ -2,7 +2,6 @@
 
 #include <set>
 
-#include "model/builtin_elements.h"
 #include "model/runner_model.h"
 #include "model/state_values.h"
 
@@ -256,11 +255,17 @@ void buildArmSwing(const Config& element, BuildContext& ctx) {
 
 }  // namespace
 
-void registerPassiveElements() {
+namespace {
+// This module's element types, registered when the library that holds it is
+// loaded (before main, or when a plugin is opened), as a plugin registers its
+// own: the model builder finds them by type name and calls no module.
+const bool kRegistered = [] {
     registerForceElement("RienerEdrichPassive", buildRienerEdrich);
     registerForceElement("JointDamping", buildJointDamping);
     registerForceElement("MtpSpring", buildMtpSpring);
     registerForceElement("ArmSwing", buildArmSwing);
-}
+    return true;
+}();
+}  // namespace
 
 }  // namespace stride
