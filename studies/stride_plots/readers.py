@@ -44,11 +44,7 @@ def parse_yaml(text, path="<yaml>"):
 
 
 def read_yaml(path):
-    try:
-        with open(path) as f:
-            return parse_yaml(f.read(), path)
-    except OSError as e:
-        raise InputError("%s: cannot read (%s)" % (path, e.strerror))
+    return parse_yaml(_read_text(path), path)
 
 
 def get(tree, keys, path, default=KeyError):
@@ -162,12 +158,17 @@ def _numeric_rows(path, rows, first_lineno, ncols):
     return np.array(data, dtype=float).reshape(len(data), ncols)
 
 
-def read_csv(path):
+def _read_text(path):
+    """The file's text; an unreadable file is an InputError naming it."""
     try:
         with open(path) as f:
-            raw = f.read().splitlines()
+            return f.read()
     except OSError as e:
         raise InputError("%s: cannot read (%s)" % (path, e.strerror))
+
+
+def read_csv(path):
+    raw = _read_text(path).splitlines()
     comments, header, rows, first = [], None, [], 0
     for n, line in enumerate(raw, 1):
         if line.startswith("#"):
@@ -185,11 +186,7 @@ def read_csv(path):
 
 
 def read_sto(path):
-    try:
-        with open(path) as f:
-            raw = f.read().splitlines()
-    except OSError as e:
-        raise InputError("%s: cannot read (%s)" % (path, e.strerror))
+    raw = _read_text(path).splitlines()
     try:
         end = next(i for i, l in enumerate(raw) if l.strip() == "endheader")
     except StopIteration:
