@@ -19,7 +19,8 @@ REFERENCE = os.path.join(ROOT, "data", "reference", "running_3.5ms_4subjects_mea
 
 try:
     import numpy as np
-    import matplotlib  # noqa: F401
+    import matplotlib
+    import matplotlib.colors
     import yaml  # noqa: F401
 except ImportError as e:
     print("plot_study test skipped: %s has no matplotlib/numpy/PyYAML (%s); install python3-matplotlib "
@@ -165,6 +166,56 @@ class EmgOnOffBars(unittest.TestCase):
             ps.EmgOnOff(path)
         self.assertIn(path, str(e.exception))
         self.assertIn("'GAS'", str(e.exception))
+
+
+class Study2Figures(unittest.TestCase):
+    """studies/study2/plot_study2.py on stand-in sweep folders (copies of RESULT)."""
+
+    @classmethod
+    def setUpClass(cls):
+        sys.path.insert(0, os.path.join(ROOT, "studies", "study2"))
+        import plot_study2
+        plot_study2._load_plotting()
+        cls.p2 = plot_study2
+        cls.tmp = tempfile.mkdtemp(prefix="plot_study2_test_")
+        cls.runs = []
+        for name, reason in (("vmax_10", "time budget used"), ("vmax_12", "converged")):
+            d = os.path.join(cls.tmp, name)
+            os.makedirs(d)
+            shutil.copy(os.path.join(RESULT, "stride.csv"), d)
+            with open(os.path.join(RESULT, "summary.yaml")) as f:
+                text = f.read().replace("stop_reason: time budget used", "stop_reason: " + reason)
+            with open(os.path.join(d, "summary.yaml"), "w") as f:
+                f.write(text)
+        cls.sweeps = plot_study2.sweep_results(cls.tmp)
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.tmp, ignore_errors=True)
+
+    def test_cc_lines_break_at_the_seam_and_toe_off_is_marked(self):
+        runs = self.sweeps["vmax"]
+        fig = self.p2.figure_cc_profiles("vmax", runs, "force_fo", "CC force [Fo]")
+        ax = fig.axes[0]
+        lines = [l for l in ax.get_lines() if len(l.get_xdata()) > 2]
+        self.assertEqual(len(lines), 2 * len(runs))  # two halves per run
+        for l in lines:  # no line crosses the seam between the step and its mirror
+            x = np.asarray(l.get_xdata())
+            self.assertTrue(np.all(x <= 50) or np.all(x > 50), (x.min(), x.max()))
+        to = 100 * runs[0][1].value("toe_off_fraction")
+        verticals = [l.get_xdata()[0] for l in ax.get_lines() if len(l.get_xdata()) == 2
+                     and l.get_xdata()[0] == l.get_xdata()[1]]
+        self.assertTrue(any(abs(v - to) < 1e-9 for v in verticals), (to, verticals))
+        self.p2.plt.close(fig)
+
+    def test_unconverged_runs_are_hollow_in_sweep_speed(self):
+        fig = self.p2.figure_sweep_speed(self.sweeps)
+        ax = fig.axes[0]
+        faces = [l.get_markerfacecolor() for l in ax.get_lines() if l.get_marker() == "o"]
+        self.assertEqual(len(faces), 2)
+        self.assertEqual(matplotlib.colors.to_hex(faces[0]), "#ffffff")  # vmax 10: budget used
+        self.assertNotEqual(matplotlib.colors.to_hex(faces[1]), "#ffffff")  # vmax 12: converged
+        self.p2.plt.close(fig)
 
 
 class BadInput(unittest.TestCase):
