@@ -506,7 +506,15 @@ StepResult StepSimulator::simulateFrom(const SimTK::State& initial, double durat
                 r.samples.push_back(interpolateSample(recorded[j], recorded[j + 1], tk));
             r.samples.back().t = tk;
         }
-        if (detail == Detail::Full) realizeRows(points, r);
+        if (detail == Detail::Full) {
+            try {
+                realizeRows(points, r);
+            } catch (const std::exception&) {
+                // A row Simbody refuses to realize (it cannot happen between two
+                // finite, accepted states): the files keep the interpolated rows.
+                r.realized.clear();
+            }
+        }
         r.endTime = ros2.time();
         r.finalState = ros2.state();
         r.integratorSteps = ros2.stepsTaken();
