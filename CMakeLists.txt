@@ -52,6 +52,7 @@ add_subdirectory(analysis)    # measures of a simulated stride (plain functions)
 add_subdirectory(simulate)    # controls -> one step -> stride -> measures -> files
 add_subdirectory(optimize)    # problems, objectives, penalties, optimizers, evaluators
 add_subdirectory(stability)   # step-to-step map, Floquet multipliers, return maps
+add_subdirectory(opensim_export) # a run as OpenSim 4.x model, motion and external loads
 add_subdirectory(app)         # the `stride` command
 
 # --- install: libraries, headers, the `stride` command, the shipped models and
@@ -69,7 +70,7 @@ set(STRIDE_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/stride)
 set(STRIDE_INSTALL_MODELDIR ${CMAKE_INSTALL_DATADIR}/stride/models)
 install(TARGETS stride_common stride_model stride_muscle_physics stride_contact_physics
                 stride_passive_physics stride_analysis stride_simulate stride_optimizers
-                stride_optimize stride_stability stride_libraries stride
+                stride_optimize stride_stability stride_opensim_export stride_libraries stride
   EXPORT strideTargets
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
@@ -82,6 +83,11 @@ foreach(module common model musclemodel contact passive analysis simulate optimi
           FILES_MATCHING PATTERN "*.h" PATTERN "objectives" EXCLUDE)
 endforeach()
 install(DIRECTORY models/ DESTINATION ${STRIDE_INSTALL_MODELDIR} FILES_MATCHING PATTERN "*.yaml")
+# What the installed command reads besides its libraries (app/shared_files.h
+# finds them at <prefix>/share/stride): the animation and figure scripts and
+# the reference data and muscle geometry.
+install(PROGRAMS scripts/animate_run.py studies/plot_study.py DESTINATION ${CMAKE_INSTALL_DATADIR}/stride/scripts)
+install(DIRECTORY data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/stride/data)
 install(EXPORT strideTargets NAMESPACE stride:: DESTINATION ${STRIDE_INSTALL_CMAKEDIR})
 include(CMakePackageConfigHelpers)
 configure_package_config_file(cmake/strideConfig.cmake.in

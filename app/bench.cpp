@@ -22,6 +22,7 @@
 #include <sys/stat.h>
 
 #include "app/commands.h"
+#include "app/shared_files.h"
 #include "common/input_error.h"
 #include "simulate/compare.h"
 #include "simulate/run.h"
@@ -143,7 +144,8 @@ int benchCommand(const std::vector<std::string>& args) {
     }
     if (solutionFile.empty()) {
         solutionFile = "models/runner2d_running.yaml";
-        if (!fileExists(solutionFile)) solutionFile = std::string(STRIDE_SOURCE_DIR) + "/" + solutionFile;
+        if (!fileExists(solutionFile)) solutionFile = findSharedFile(solutionFile);
+        if (solutionFile.empty()) throw std::runtime_error("the shipped models/runner2d_running.yaml is missing");
     }
     const stride::Solution sol = stride::Solution::loadFile(solutionFile);
 

@@ -6,3 +6,12 @@
 // stride bench [SOLUTION.yaml] [--repeat N] [--json] [--reference-accuracy A] [--thread-runs K]
 //              [--integrator NAME] [--accuracy A]  (the fast configuration; default: the model file's)
 int benchCommand(const std::vector<std::string>& args);
+
+// stride export-opensim RUN_DIR|SOLUTION.yaml -o DIR  (app/export_opensim.cpp)
+int exportOpenSimCommand(const std::vector<std::string>& args);
+
+// stride animate RUN_DIR|SOLUTION.yaml -o FILE.gif|FILE.mp4 [--fps N]  (app/animate.cpp)
+int animateCommand(const std::vector<std::string>& args);
+
+// stride compare DIR|SUMMARY.yaml... [--csv]  (app/compare_runs.cpp)
+int compareCommand(const std::vector<std::string>& args);

@@ -45,6 +45,11 @@ const char* kUsage =
     "        [--threads N] [--states all|mechanical] at heel-strike; CoM-height return map\n"
     "        [--perturb SIZE[,SIZE...]] [--perturb-variable NAME] [--steps N]\n"
     "        [--fd-step REL] [--accuracy A] [--integrator NAME] [--no-figures]\n"
+    "  stride export-opensim RUN_DIR|SOLUTION.yaml -o DIR  the run as OpenSim 4.x files:\n"
+    "                                       model.osim, motion.mot, grf.mot, external_loads.xml\n"
+    "  stride animate RUN_DIR|SOLUTION.yaml -o FILE.gif|FILE.mp4 [--fps N]  stick figure of the\n"
+    "                                       simulated full stride with the GRF at the centre of pressure\n"
+    "  stride compare DIR|SUMMARY.yaml... [--csv]  one table of several runs' summaries\n"
     "  stride help                          this text\n"
     "\n"
     "Plugins (shared libraries with more force elements and objectives) are named\n"
@@ -118,11 +123,18 @@ int simulate(const std::vector<std::string>& args) {
     stride::writeSimulationFiles(outDir, *run.model, *run.simulator, run.step, run.stride, run.measures,
                                  "solution: " + solutionFile);
     const auto& m = run.measures;
-    std::printf("status %s%s%s | speed %.3f m/s, stride %.3f m at %.3f Hz, stance %.1f %%, flight %.1f %%,"
-                " CoT %.2f J/(m kg) | %.0f ms simulated in %.3f s (%.1fx real time)\n",
-                m.status.c_str(), m.reason.empty() ? "" : ": ", m.reason.c_str(), m.speed, m.strideLength,
-                m.strideFrequency, 100 * m.stanceFraction, 100 * m.flightFraction, m.costOfTransport,
-                1000 * m.endTime, m.simWallTimeS, m.endTime / std::max(1e-9, m.simWallTimeS));
+    if (m.status != "ok") {
+        std::printf("status %s%s%s | NOT A GAIT: the step stopped at %.0f of %.0f ms; no gait measures "
+                    "(summary.yaml: .nan)\n",
+                    m.status.c_str(), m.reason.empty() ? "" : ": ", m.reason.c_str(), 1000 * m.endTime,
+                    1000 * m.targetTime);
+    } else {
+        std::printf("status %s%s%s | speed %.3f m/s, stride %.3f m at %.3f Hz, stance %.1f %%, flight %.1f %%,"
+                    " CoT %.2f J/(m kg) | %.0f ms simulated in %.3f s (%.1fx real time)\n",
+                    m.status.c_str(), m.reason.empty() ? "" : ": ", m.reason.c_str(), m.speed, m.strideLength,
+                    m.strideFrequency, 100 * m.stanceFraction, 100 * m.flightFraction, m.costOfTransport,
+                    1000 * m.endTime, m.simWallTimeS, m.endTime / std::max(1e-9, m.simWallTimeS));
+    }
     std::printf("wrote %s/{states.sto, outputs.sto, stride.csv, summary.yaml}\n", outDir.c_str());
     return 0;
 }
@@ -185,6 +197,9 @@ int main(int argc, char** argv) {
         if (cmd == "optimize") return optimize({args.begin() + 1, args.end()});
         if (cmd == "bench") return benchCommand({args.begin() + 1, args.end()});
         if (cmd == "stability") return stability({args.begin() + 1, args.end()});
+        if (cmd == "compare") return compareCommand({args.begin() + 1, args.end()});
+        if (cmd == "animate") return animateCommand({args.begin() + 1, args.end()});
+        if (cmd == "export-opensim") return exportOpenSimCommand({args.begin() + 1, args.end()});
         std::cerr << "stride: unknown command '" << cmd << "'\n\n" << kUsage;
         return 2;
     } catch (const stride::InputError& e) {

@@ -9,6 +9,7 @@ add_library(stride_model
   builtin_elements.cpp
   model_summary.cpp
   implicit_terms.cpp
+  opensim_names.cpp
 )
 target_include_directories(stride_model PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(stride_model PUBLIC stride_common SimTKsimbody SimTKmath SimTKcommon)

@@ -51,20 +51,36 @@ DesignVariables DesignVariables::parse(const Config& b, const Solution& start,
     if (b.has("excitations")) {
         const Config e = b["excitations"];
         double lo = 0, hi = 1;
+        double halfWidth = -1;  // >= 0: each node's bounds are its start value +- this, within [0, 1]
         bool on = true;
         if (e.isScalar()) {
             on = e.asBool();
         } else {
             e.allowOnly({"bounds", "muscles"});
-            if (e.has("bounds")) bounds(e["bounds"], 0, lo, hi);
-            if (lo < 0 || hi > 1) e["bounds"].fail("excitation bounds must lie within [0, 1]");
+            if (e.has("bounds") && e["bounds"].isSequence()) {
+                bounds(e["bounds"], 0, lo, hi);
+                if (lo < 0 || hi > 1) e["bounds"].fail("excitation bounds must lie within [0, 1]");
+            } else if (e.has("bounds")) {
+                halfWidth = e["bounds"].asNumber();
+                if (!(halfWidth > 0)) e["bounds"].fail("a half-width must be positive");
+            }
         }
         const std::vector<std::string> which = e.isScalar() ? groups : muscles(e, groups);
         if (on)
             for (const auto& g : which)
-                for (int k = 0; k < ControlValues::kNodes; ++k)
-                    add("excitation." + g + "." + std::to_string(k), lo, hi,
+                for (int k = 0; k < ControlValues::kNodes; ++k) {
+                    double l = lo, h = hi;
+                    if (halfWidth >= 0) {
+                        const auto it = start.excitations.find(g);
+                        const double s0 = it != start.excitations.end() && k < static_cast<int>(it->second.size())
+                                              ? std::clamp(it->second[k], 0.0, 1.0)
+                                              : 0.5;
+                        l = std::max(0.0, s0 - halfWidth);
+                        h = std::min(1.0, s0 + halfWidth);
+                    }
+                    add("excitation." + g + "." + std::to_string(k), l, h,
                         [g, k](Solution& s) -> double& { return s.excitations[g][k]; });
+                }
     }
     // One gain (multiplier) or offset (added) per muscle on the start's whole
     // excitation pattern: a few variables that move a muscle's level, e.g. to

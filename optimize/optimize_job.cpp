@@ -124,11 +124,14 @@ std::vector<JobPart> loadJobParts(const OptimizeJobOptions& o) {
             throw InputError(o.experimentFile, 0, "--variants",
                              "the sweep has no variant '" + name + "' (it has " + option::joined(names) + ")");
         }
+    std::string plan;
     for (const auto& v : variants) {
         if (!o.variants.empty() && std::find(o.variants.begin(), o.variants.end(), v.name) == o.variants.end())
             continue;
         parts.push_back({Experiment::loadFile(o.experimentFile, &v), o.outDir + "/" + v.name});
+        plan += "  " + v.name + ": " + v.description + "\n";
     }
+    if (!o.quiet) std::printf("sweep: %zu optimization(s)\n%s", parts.size(), plan.c_str());
     return parts;
 }
 

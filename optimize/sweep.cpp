@@ -48,6 +48,16 @@ void expandParameter(const Config& item, std::vector<SweepVariant>& out) {
         list.push_back(change);
         SweepVariant variant;
         variant.name = prefix + (set ? "_" : "_x") + shortNumber(v);
+        std::string who = "all muscles";
+        if (item.has("muscles")) {
+            const Config m = item["muscles"];
+            who = m.isSequence() ? "" : m.asString();
+            for (std::size_t j = 0; m.isSequence() && j < m.size(); ++j) who += (j ? ", " : "") + m.at(j).asString();
+        }
+        variant.description = set ? "set " + parameter + " = " + shortNumber(v) + " on " + who +
+                                        " (absolute: the same value, in the model file's unit, for each)"
+                                  : "scale " + parameter + " x " + shortNumber(v) + " on " + who +
+                                        " (relative: each muscle's own value times " + shortNumber(v) + ")";
         variant.modelChanges = value.derived(list, item.path());
         out.push_back(std::move(variant));
     }
@@ -83,6 +93,9 @@ std::vector<SweepVariant> readSweep(const Config& experiment) {
             }
             variant.modelChanges = item["model_changes"];
             if (!variant.modelChanges.isSequence()) variant.modelChanges.fail("expected a list of changes");
+            variant.description = std::to_string(variant.modelChanges.size()) + " model change(s)" +
+                                  (variant.hasStart ? ", its own start" : "") +
+                                  (variant.hasVariables ? ", its own variables" : "");
             out.push_back(std::move(variant));
         }
         for (std::size_t k = before; k < out.size(); ++k) {

@@ -35,6 +35,9 @@ namespace stride {
 
 struct SweepVariant {
     std::string name;     // its directory under DIR: letters, digits, '.', '_', '-', '+'
+    // What it changes, for the printed plan: "set pcsa = 0.5 on all muscles
+    // (absolute: ...)" or "scale pcsa x 0.5 on SOL (relative: ...)".
+    std::string description;
     Config modelChanges;  // a list in the format of `model_changes:`
     // A named variant's own `start:` (a solution file, relative to the
     // experiment file), e.g. for a model with other excitation channels.

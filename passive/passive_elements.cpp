@@ -69,6 +69,14 @@ void RienerEdrichElement::passiveMoments(const SimTK::State& s, std::vector<doub
         if (parameters_.hasMoment[static_cast<int>(j)]) out.push_back(m[static_cast<int>(j)]);
 }
 
+void RienerEdrichElement::outputValues(const SimTK::State& s, std::vector<double>& out) const {
+    const auto& m = moments(s);
+    for (PassiveJoint j : kJoints) {
+        const int i = static_cast<int>(j);
+        if (parameters_.hasMoment[i]) out.push_back(rienerEdrichGeneralizedForce(j, m[i], joints_[i].userSign));
+    }
+}
+
 void RienerEdrichElement::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>&,
                                     SimTK::Vector_<SimTK::Vec3>&,
                                     SimTK::Vector& mobilityForces) const {
@@ -96,9 +104,8 @@ void JointDampingElement::outputNames(std::vector<std::string>& names) const {
 }
 
 void JointDampingElement::outputValues(const SimTK::State& s, std::vector<double>& values) const {
-    // User convention: the moment along userSign * q is userSign * tau_q.
-    for (std::size_t i = 0; i < joints_.size(); ++i)
-        values.push_back(joints_[i].coordinate.userSign * generalizedForce(s, i));
+    // The generalized force along the coordinate (outputs.sto's one sign).
+    for (std::size_t i = 0; i < joints_.size(); ++i) values.push_back(generalizedForce(s, i));
 }
 
 void JointDampingElement::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>&,
@@ -130,7 +137,7 @@ void MtpSpringElement::outputNames(std::vector<std::string>& names) const {
 }
 
 void MtpSpringElement::outputValues(const SimTK::State& s, std::vector<double>& values) const {
-    values.push_back(moment(s));
+    values.push_back(mtp_.userSign * moment(s));  // along the coordinate, as calcForce applies it
 }
 
 void MtpSpringElement::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>&,

@@ -42,9 +42,10 @@ public:
     void passiveMomentNames(std::vector<std::string>& names) const override;
     void passiveMoments(const SimTK::State& s, std::vector<double>& moments) const override;
     void outputNames(std::vector<std::string>& names) const override { passiveMomentNames(names); }
-    void outputValues(const SimTK::State& s, std::vector<double>& values) const override {
-        passiveMoments(s, values);
-    }
+    // Outputs: the generalized forces along the Simbody (= OpenSim) coordinates
+    // (hip flexion +, knee extension +, ankle dorsiflexion +), the one sign of
+    // outputs.sto; passiveMoments keeps Riener & Edrich's own signs.
+    void outputValues(const SimTK::State& s, std::vector<double>& values) const override;
 
     void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
                    SimTK::Vector_<SimTK::Vec3>& particleForces,

@@ -7,6 +7,7 @@ add_library(stride_simulate
   stride.cpp
   measures.cpp
   output_files.cpp
+  stride_motion.cpp
   run.cpp
   compare.cpp
 )

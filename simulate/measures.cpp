@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <cstdio>
 #include <sstream>
 
@@ -263,33 +264,40 @@ std::string num(double v) {
 std::string summaryYaml(const Measures& m) {
     std::ostringstream o;
     o << "# stride simulate: measures of one simulated stride (analysis.md); units in the key names\n";
+    const bool ok = m.status == "ok";
+    if (!ok)
+        o << "# NOT A GAIT: the step " << (m.status == "fell" ? "fell" : "failed") << " at " << num(m.endTime)
+          << " s of " << num(m.targetTime) << " s; its gait measures are .nan (not measured)\n";
     o << "status: " << m.status << "\n";
+    if (!ok) o << "failed: true\n";
     if (!m.reason.empty()) o << "reason: \"" << m.reason << "\"\n";
+    // A step that fell or failed has no gait to measure: .nan, not the partial step's numbers.
+    const auto gait = [ok](double v) { return num(ok ? v : std::numeric_limits<double>::quiet_NaN()); };
     o << "end_time_s: " << num(m.endTime) << "\n";
     o << "target_time_s: " << num(m.targetTime) << "\n";
-    o << "speed_m_per_s: " << num(m.speed) << "\n";
-    o << "stride_length_m: " << num(m.strideLength) << "\n";
-    o << "stride_frequency_hz: " << num(m.strideFrequency) << "\n";
-    o << "stance_fraction: " << num(m.stanceFraction) << "\n";
-    o << "flight_fraction: " << num(m.flightFraction) << "\n";
-    o << "toe_off_fraction: " << num(m.toeOffFraction) << "\n";
-    o << "metabolic_power_w_per_kg: " << num(m.metabolicPowerWPerKg) << "\n";
-    o << "cot_j_per_m_kg: " << num(m.costOfTransport) << "\n";
-    o << "muscle_energy_step_j: " << num(m.muscleEnergyStepJ) << "\n";
-    o << "peak_vgrf_bw: " << num(m.peakVgrfBW) << "\n";
-    o << "impact_peak_bw: " << num(m.impactPeakBW) << "\n";
-    o << "impact_peak_distinct: " << (m.impactPeakDistinct ? "true" : "false") << "\n";
-    o << "loading_rate_bw_per_s: " << num(m.loadingRateBWPerS) << "\n";
-    o << "knee_flexion_heelstrike_deg: " << num(m.kneeFlexionHeelStrikeDeg) << "\n";
-    o << "knee_flexion_stance_max_deg: " << num(m.kneeFlexionStanceMaxDeg) << "\n";
-    o << "knee_flexion_swing_max_deg: " << num(m.kneeFlexionSwingMaxDeg) << "\n";
-    o << "knee_rom_stance_deg: " << num(m.kneeRomStanceDeg) << "\n";
-    o << "knee_rom_swing_deg: " << num(m.kneeRomSwingDeg) << "\n";
-    o << "external_work_j_per_m_kg: " << num(m.externalWorkJPerMKg) << "\n";
-    o << "com_vertical_excursion_m: " << num(m.comExcursionM) << "\n";
-    o << "com_vertical_velocity_change_m_per_s: " << num(m.comVyChange) << "\n";
-    o << "com_height_change_m: " << num(m.comHeightChange) << "\n";
-    o << "peak_knee_contact_bw: " << num(m.peakKneeContactBW) << "\n";
+    o << "speed_m_per_s: " << gait(m.speed) << "\n";
+    o << "stride_length_m: " << gait(m.strideLength) << "\n";
+    o << "stride_frequency_hz: " << gait(m.strideFrequency) << "\n";
+    o << "stance_fraction: " << gait(m.stanceFraction) << "\n";
+    o << "flight_fraction: " << gait(m.flightFraction) << "\n";
+    o << "toe_off_fraction: " << gait(m.toeOffFraction) << "\n";
+    o << "metabolic_power_w_per_kg: " << gait(m.metabolicPowerWPerKg) << "\n";
+    o << "cot_j_per_m_kg: " << gait(m.costOfTransport) << "\n";
+    o << "muscle_energy_step_j: " << gait(m.muscleEnergyStepJ) << "\n";
+    o << "peak_vgrf_bw: " << gait(m.peakVgrfBW) << "\n";
+    o << "impact_peak_bw: " << gait(m.impactPeakBW) << "\n";
+    o << "impact_peak_distinct: " << (ok && m.impactPeakDistinct ? "true" : "false") << "\n";
+    o << "loading_rate_bw_per_s: " << gait(m.loadingRateBWPerS) << "\n";
+    o << "knee_flexion_heelstrike_deg: " << gait(m.kneeFlexionHeelStrikeDeg) << "\n";
+    o << "knee_flexion_stance_max_deg: " << gait(m.kneeFlexionStanceMaxDeg) << "\n";
+    o << "knee_flexion_swing_max_deg: " << gait(m.kneeFlexionSwingMaxDeg) << "\n";
+    o << "knee_rom_stance_deg: " << gait(m.kneeRomStanceDeg) << "\n";
+    o << "knee_rom_swing_deg: " << gait(m.kneeRomSwingDeg) << "\n";
+    o << "external_work_j_per_m_kg: " << gait(m.externalWorkJPerMKg) << "\n";
+    o << "com_vertical_excursion_m: " << gait(m.comExcursionM) << "\n";
+    o << "com_vertical_velocity_change_m_per_s: " << gait(m.comVyChange) << "\n";
+    o << "com_height_change_m: " << gait(m.comHeightChange) << "\n";
+    o << "peak_knee_contact_bw: " << gait(m.peakKneeContactBW) << "\n";
     o << "periodicity:\n";
     o << "  ok: " << (m.periodicity.result.ok ? "true" : "false") << "\n";
     o << "  eps_theta: " << num(m.periodicity.result.eps_theta) << "\n";

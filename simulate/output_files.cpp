@@ -1,8 +1,13 @@
 #include "simulate/output_files.h"
 
 #include "common/atomic_file.h"
+#include "model/opensim_names.h"
 
 namespace stride {
+
+const char* const kCoordinateSigns =
+    "signs: OpenSim's coordinate values (gait10dof18musc names): pelvis_tilt + leaning back, hip_flexion +, "
+    "knee_angle NEGATIVE in flexion, ankle_angle dorsiflexion +, mtp_angle extension +";
 
 Table statesTable(const RunnerModel& model, const StepResult& step) {
     Table t;
@@ -10,9 +15,10 @@ Table statesTable(const RunnerModel& model, const StepResult& step) {
     t.in_degrees = false;
     t.comments.push_back("stride simulate: coordinates [rad, m], speeds [rad/s, m/s], muscle states "
                          "(activation, fiber length [m]) of model " + model.name());
+    t.comments.push_back(kCoordinateSigns);
     t.columns.push_back("time");
-    for (const auto& c : model.coordinates()) t.columns.push_back("/jointset/" + c.name + "/value");
-    for (const auto& c : model.coordinates()) t.columns.push_back("/jointset/" + c.name + "/speed");
+    for (const auto& c : model.coordinates()) t.columns.push_back(openSimCoordinate(model, c).valuePath());
+    for (const auto& c : model.coordinates()) t.columns.push_back(openSimCoordinate(model, c).speedPath());
     for (const Muscle* m : model.muscles()) {
         t.columns.push_back("/forceset/" + m->name() + "/activation");
         t.columns.push_back("/forceset/" + m->name() + "/fiber_length");
@@ -37,6 +43,9 @@ Table outputsTable(const RunnerModel& model, const StepSimulator& sim, const Ste
     t.name = "outputs";
     t.comments.push_back("stride simulate: force-element outputs (SI units), centre of mass, knee "
                          "contact force of model " + model.name());
+    t.comments.push_back("signs: joint moments (<element>.<joint>_moment, .moment) are generalized forces "
+                         "along the coordinates of states.sto (hip flexion +, knee extension +, ankle "
+                         "dorsiflexion +, MTP extension +); forces x forward, y up; knee contact compressive +");
     t.columns = {"time", "com_x", "com_y", "com_vx", "com_vy"};
     for (const auto& n : sim.outputNames()) t.columns.push_back(n);
     const bool knee = !step.samples.empty() && step.samples.front().kneeContact.size() == 2;

@@ -10,6 +10,9 @@
 
 namespace stride {
 
+// The header line of states.sto stating its signs (docs/output_files.md).
+extern const char* const kCoordinateSigns;
+
 Table statesTable(const RunnerModel& model, const StepResult& step);
 Table outputsTable(const RunnerModel& model, const StepSimulator& sim, const StepResult& step);
 Table strideTableCsv(const StrideTable& stride, const std::string& provenance);

@@ -375,6 +375,19 @@ def read_csv(path):
     return Table(path, header, _numeric_rows(path, rows, first, len(header)), comments)
 
 
+# states.sto labels: OpenSim's "/jointset/ground_pelvis/pelvis_tx/value" since
+# the OpenSim naming; committed results keep the older "/jointset/trunk_x/value".
+_OLD_STATE_LABELS = {"pelvis_tilt": "trunk_rotation", "pelvis_tx": "trunk_x", "pelvis_ty": "trunk_y"}
+
+
+def _state_column(states, coordinate, joint="ground_pelvis", what="value"):
+    """A coordinate's column of states.sto under either labelling."""
+    new = "/jointset/%s/%s/%s" % (joint, coordinate, what)
+    if states.has(new):
+        return states[new]
+    return states["/jointset/%s/%s" % (_OLD_STATE_LABELS.get(coordinate, joint), what)]
+
+
 def read_sto(path):
     try:
         with open(path) as f:
@@ -589,7 +602,7 @@ class Run:
         """Hip (trunk origin) x, y at the stride.csv points, mapped as stride.csv maps the step:
         past half the stride, the step half a stride earlier (the other leg's record)."""
         t = self.states["time"]
-        x, y = self.states["/jointset/trunk_x/value"], self.states["/jointset/trunk_y/value"]
+        x, y = (_state_column(self.states, c) for c in ("pelvis_tx", "pelvis_ty"))
         tau = self.pct / 100.0 * self.T
         full = t[-1] - t[0] > 0.75 * self.T
         if full:

@@ -84,6 +84,19 @@ if(EXISTS /usr/bin/python3)
   add_test(NAME table_study2 COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/table_study2_test.py
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(table_study2 PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+  # stride export-opensim: the .osim, .mot and loads against the model file (~10 s CPU)
+  add_test(NAME opensim_export COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/opensim_export_test.py
+           $<TARGET_FILE:stride> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(opensim_export PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+  # docs/experiment.md documents every key the loaders accept (reads the sources; < 1 s)
+  add_test(NAME experiment_doc COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/experiment_doc_test.py
+           ${PROJECT_SOURCE_DIR})
+  # stride compare: the table against two summaries (< 1 s)
+  add_test(NAME compare_runs COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/compare_test.py $<TARGET_FILE:stride>)
+  # stride animate: a GIF of the shipped solution (~20 s CPU)
+  add_test(NAME animate COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/animate_test.py
+           $<TARGET_FILE:stride> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(animate PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 else()
   message(STATUS "plot_study test not registered: no /usr/bin/python3")
 endif()

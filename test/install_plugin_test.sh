@@ -26,7 +26,9 @@ run() {
 run install.log cmake --install "$build" --prefix "$prefix"
 for f in bin/stride include/stride/model/build_context.h include/stride/optimize/cost_term.h \
          include/stride/common/plugins.h share/stride/models/runner2d.yaml \
-         lib/cmake/stride/strideConfig.cmake; do
+         lib/cmake/stride/strideConfig.cmake share/stride/models/runner2d_running.yaml \
+         share/stride/scripts/animate_run.py share/stride/scripts/plot_study.py \
+         share/stride/data/reference/running_3.5ms_4subjects_mean_sd.csv; do
   [ -e "$prefix/$f" ] || fail "not installed: $f"
 done
 
@@ -48,6 +50,12 @@ run build.log cmake --build "$ex" -j2
 [ -f "$ex/libstride_exo_plugin.so" ] || fail "no plugin library"
 
 stride=$prefix/bin/stride
+
+# The installed command runs its documented commands from the installed files,
+# from any folder: animate (its script) on the installed default solution.
+(cd "$work" && run animate.log "$stride" animate "$prefix/share/stride/models/runner2d_running.yaml" \
+   -o "$work/stride.gif" --fps 5)
+[ -s "$work/stride.gif" ] || fail "the installed stride animate wrote no GIF"
 
 # 3. `stride model check` loads the model's plugin; without `plugins:` the type
 # is unknown (exit 2) unless STRIDE_PLUGIN_PATH names the plugin's directory.
@@ -82,7 +90,7 @@ awk -F'\t' -v k="$k" -v theta0="$theta0" -v sign="$sign" '
   }
   body == 1 {
     for (i = 1; i <= NF; i++) {
-      if (file == 1 && $i == "/jointset/ankle_r/value") qcol = i
+      if (file == 1 && $i == "/jointset/ankle_r/ankle_angle_r/value") qcol = i
       if (file == 2 && $i == "ankle_exo_r.moment") mcol = i
       if (file == 2 && $i == "ankle_exo_l.moment") lcol = i
     }

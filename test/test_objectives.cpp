@@ -443,6 +443,29 @@ TEST(DesignVariables, DecodeOfEncodeReproducesTheStartValues) {
     EXPECT_EQ(back.initialVy, start.initialVy);
 }
 
+// `excitations: {bounds: w}` is a half-width around each node's start value,
+// cut to the physical range [0, 1] (the README's promise for every variable).
+TEST(DesignVariables, AnExcitationHalfWidthIsAroundEachNodesStartValue) {
+    Solution start = Solution::loadFile(fixtureSolutionPath());
+    start.excitations.at("VAS")[0] = 0.5;
+    start.excitations.at("VAS")[1] = 0.02;
+    start.excitations.at("VAS")[2] = 0.97;
+    const DesignVariables dv = parseVariables(start, "variables:\n  excitations: {bounds: 0.1, muscles: [VAS]}\n");
+    ASSERT_EQ(dv.size(), 20u);
+    std::map<std::string, const DesignVariable*> byName;
+    for (const auto& v : dv.variables()) byName[v.name] = &v;
+    EXPECT_NEAR(byName["excitation.VAS.0"]->lower, 0.4, 1e-15);
+    EXPECT_NEAR(byName["excitation.VAS.0"]->upper, 0.6, 1e-15);
+    EXPECT_DOUBLE_EQ(byName["excitation.VAS.1"]->lower, 0.0);
+    EXPECT_NEAR(byName["excitation.VAS.1"]->upper, 0.12, 1e-15);
+    EXPECT_NEAR(byName["excitation.VAS.2"]->lower, 0.87, 1e-15);
+    EXPECT_DOUBLE_EQ(byName["excitation.VAS.2"]->upper, 1.0);
+    // The start encodes inside its bounds and decodes back.
+    const Solution back = dv.decode(dv.encode(start), start);
+    for (int k = 0; k < 20; ++k) EXPECT_NEAR(back.excitations.at("VAS")[k], start.excitations.at("VAS")[k], 1e-12);
+    EXPECT_THROW(parseVariables(start, "variables:\n  excitations: {bounds: -0.1}\n"), InputError);
+}
+
 // x_i in [0, 1] maps linearly onto [lower, upper]: lower + x (upper - lower);
 // a half-width w gives start +- w; x outside [0, 1] is clamped.
 TEST(DesignVariables, AValueMapsLinearlyBetweenItsBounds) {

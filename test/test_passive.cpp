@@ -376,6 +376,12 @@ TEST(RienerEdrichElement, GeneralizedForceResistsBothExtremes) {
     EXPECT_EQ(names[0], "passive_r.hip_moment");
     EXPECT_EQ(names[2], "passive_r.ankle_moment");
     EXPECT_NEAR(values[2], p.value(PassiveJoint::Ankle, RienerEdrichAngles{0, 0, 50}), 1e-9);
+    // outputs.sto's values are the generalized forces the element applies (one
+    // sign for the file), not Riener & Edrich's plantarflexion-positive moments.
+    std::vector<double> outputs;
+    rig.rienerEdrich->outputValues(rig.state, outputs);
+    ASSERT_EQ(outputs.size(), 3u);
+    for (int j = 0; j < 3; ++j) EXPECT_NEAR(outputs[j], rig.mobilityForce(j), 1e-9) << j;
 }
 
 // M = -c qdot with the file's coefficients (hip, knee 0.1, ankle 0.5, MTP 1.0).
@@ -392,11 +398,12 @@ TEST(JointDampingElement, OpposesJointSpeed) {
     ASSERT_EQ(values.size(), 4u);
     for (int j = 0; j < 4; ++j) {
         EXPECT_NEAR(rig.mobilityForce(j), -c[j] * u[j], 1e-12);
-        // Output in the user convention: knee flexing at 1 rad/s (u = -1) gets -0.1.
-        EXPECT_NEAR(values[j], rig.joint[j].userSign * -c[j] * u[j], 1e-12);
+        // Output: the generalized force along the coordinate (outputs.sto's one
+        // sign, docs/output_files.md): what the element applies.
+        EXPECT_NEAR(values[j], rig.mobilityForce(j), 1e-12);
     }
     EXPECT_EQ(names[1], "damping_r.knee_moment");
-    EXPECT_NEAR(values[1], -0.1, 1e-12);
+    EXPECT_NEAR(values[1], 0.1, 1e-12);  // knee flexing (u = -1, knee_angle falling) is resisted: +0.1 along q
 }
 
 // M = -k_mtp q_mtp with k_mtp from the State's controls; energy k q^2 / 2.

@@ -440,7 +440,9 @@ TEST(FootContactPointMotions, AreItsContactPoints) {
 // above runs the model file's settings, which set it).
 TEST(Ros2FlightStep, ChangesNothingWhileAFootIsOnTheGroundAndSavesStepsInFlight) {
     const RunnerModel& m = sharedModel();
-    const Solution sol = runningSolution();
+    // A step whose first sample is already in stance (the default solution
+    // starts a millisecond before its heel loads, so its flight steps begin at 0).
+    const Solution sol = Solution::loadFile(sourcePath("test/data/running_loaded_start.yaml"));
     SimulationSettings plain = settingsFor(m, {});
     plain.maxStepFlight = 0;
     SimulationSettings flight = plain;

@@ -290,6 +290,16 @@ TEST(Simulate, AFallStopsEarlyWithStatusFellAndItsTime) {
     EXPECT_EQ(meas.status, "fell");
     EXPECT_DOUBLE_EQ(meas.endTime, r.endTime);
     EXPECT_TRUE(std::isnan(meas.stanceFraction));  // no gait events for an incomplete step
+    // Its summary says so first and measures no gait: a partial step's speed
+    // or CoT is not the runner's.
+    const std::string yaml = summaryYaml(meas);
+    const auto first = yaml.find('\n') + 1;
+    EXPECT_EQ(yaml.compare(first, 13, "# NOT A GAIT:"), 0) << yaml.substr(0, 300);
+    EXPECT_NE(yaml.find("\nstatus: fell\nfailed: true\n"), std::string::npos);
+    for (const char* key : {"speed_m_per_s", "stride_length_m", "cot_j_per_m_kg", "peak_vgrf_bw",
+                            "knee_flexion_stance_max_deg", "metabolic_power_w_per_kg"})
+        EXPECT_NE(yaml.find(std::string("\n") + key + ": .nan\n"), std::string::npos) << key;
+    EXPECT_EQ(yaml.find("\nend_time_s: .nan"), std::string::npos);  // the time reached stays
 }
 
 // ------------------------------------------------------------ reproducible files

@@ -67,6 +67,11 @@ TEST(Sweep, ExpandsParameterListsAndNamedVariantsInFileOrder) {
     std::vector<std::string> names;
     for (const auto& v : variants) names.push_back(v.name);
     EXPECT_EQ(names, (std::vector<std::string>{"vmax_4", "vmax_6.5", "slow_vas", "fo_x0.7"}));
+    // The printed plan says which values are absolute and which relative.
+    EXPECT_EQ(variants[0].description.rfind("set vmax = 4 on all muscles (absolute", 0), 0u) << variants[0].description;
+    EXPECT_EQ(variants[3].description.rfind("scale specific_tension x 0.7 on GLU (relative", 0), 0u)
+        << variants[3].description;
+    EXPECT_EQ(variants[2].description, "1 model change(s)");
 
     // Each variant's change applies after the experiment's own (vmax: 10 for all).
     const auto e = stride::Experiment::loadFile(path, &variants[1]);
