@@ -56,9 +56,8 @@ void writeBodies(XmlWriter& x, const RunnerModel& model) {
     x.close();
 }
 
-void writeCoordinate(XmlWriter& x, const OpenSimCoordinate& oc, double lo, double hi, bool rotational) {
+void writeCoordinate(XmlWriter& x, const OpenSimCoordinate& oc, double lo, double hi) {
     x.open("Coordinate", oc.coordinate);
-    x.leaf("motion_type", rotational ? "rotational" : "translational");
     x.leaf("default_value", std::clamp(0.0, lo, hi));
     x.leaf("default_speed_value", 0.0);
     x.leaf("range", std::vector<double>{lo, hi});
@@ -104,7 +103,7 @@ void writeJoints(XmlWriter& x, const RunnerModel& model, const std::vector<std::
     x.leaf("socket_child_frame", root + "_offset");
     x.open("coordinates");
     for (int i = 0; i < 3; ++i)
-        writeCoordinate(x, openSimCoordinate(model, coords[i]), range[i].first, range[i].second, i == 0);
+        writeCoordinate(x, openSimCoordinate(model, coords[i]), range[i].first, range[i].second);
     x.close();
     x.open("frames");
     writeOffsetFrame(x, "ground_offset", "/ground", 0, 0);
@@ -130,7 +129,7 @@ void writeJoints(XmlWriter& x, const RunnerModel& model, const std::vector<std::
         x.leaf("socket_parent_frame", parent + "_offset");
         x.leaf("socket_child_frame", body.name + "_offset");
         x.open("coordinates");
-        writeCoordinate(x, oc, range[body.q].first, range[body.q].second, true);
+        writeCoordinate(x, oc, range[body.q].first, range[body.q].second);
         x.close();
         x.open("frames");
         writeOffsetFrame(x, parent + "_offset", "/bodyset/" + parent, body.locX, body.locY);
