@@ -70,6 +70,9 @@ add_test(NAME install_plugin
           ${CMAKE_CXX_COMPILER} "${CMAKE_CXX_COMPILER_LAUNCHER}")
 set_tests_properties(install_plugin PROPERTIES TIMEOUT 600)
 
+# --- OpenSim export: chain kinematics against Simbody, path fits, the full-stride motion ---
+stride_test(test_opensim_export SOURCES test_opensim_export.cpp LIBS stride_opensim_export)
+
 # --- studies: the figure script studies/plot_study.py (Python unittest; needs the system
 # /usr/bin/python3 with python3-matplotlib, exits 77 = skipped without it; ~6 s CPU) ---
 if(EXISTS /usr/bin/python3)
