@@ -277,11 +277,16 @@ OptimizationOutcome runOptimization(JobPart& part, const OptimizeJobOptions& o,
         opt << "    " << names[i] << ": " << formatDouble(result.bestEvaluation.parts[i]) << "\n";
     outcome.optimizationBlock = opt.str();
     writeFileAtomically(outDir + "/summary.yaml", measures + outcome.optimizationBlock);
-    if (!o.quiet)
-        std::fprintf(stderr, "done%s%s: %lld evaluations, best cost %.6g (%s); status %s, speed %.3f m/s; wrote %s\n",
+    if (!o.quiet) {
+        // A best step that fell is no gait: say so, and give no speed.
+        char gait[64];
+        if (simStatus == "ok") std::snprintf(gait, sizeof gait, "speed %.3f m/s", speed);
+        else std::snprintf(gait, sizeof gait, "NOT A GAIT, no gait measures");
+        std::fprintf(stderr, "done%s%s: %lld evaluations, best cost %.6g (%s); status %s, %s; wrote %s\n",
                      e.variant.empty() ? "" : " ", e.variant.c_str(),
                      static_cast<long long>(result.evaluations), result.bestCost, toString(result.reason),
-                     simStatus.c_str(), speed, outDir.c_str());
+                     simStatus.c_str(), gait, outDir.c_str());
+    }
     outcome.status = result.reason == StopReason::Interrupted ? 1 : 0;
     return outcome;
 }

@@ -3,6 +3,8 @@
 set -euo pipefail
 pkgs=(build-essential cmake libsimbody-dev libeigen3-dev libnlopt-cxx-dev libyaml-cpp-dev
       libgtest-dev libbenchmark-dev python3-matplotlib
+      # stride animate: GIF frames (matplotlib's Pillow writer); the export and animate tests read YAML
+      python3-pil python3-yaml
       # optimization over MPI ranks (docs/cluster.md)
       libopenmpi-dev openmpi-bin
       # scripts/test-sanitizers.sh: clang and libFuzzer's runtime for fuzz/, llvm-symbolizer
