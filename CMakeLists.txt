@@ -91,6 +91,7 @@ install(DIRECTORY models/ DESTINATION ${STRIDE_INSTALL_MODELDIR} FILES_MATCHING 
 # finds them at <prefix>/share/stride): the animation and figure scripts and
 # the reference data and muscle geometry.
 install(PROGRAMS scripts/animate_run.py studies/plot_study.py DESTINATION ${CMAKE_INSTALL_DATADIR}/stride/scripts)
+install(DIRECTORY studies/stride_plots/ DESTINATION ${CMAKE_INSTALL_DATADIR}/stride/scripts/stride_plots FILES_MATCHING PATTERN "*.py")
 install(DIRECTORY data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/stride/data)
 install(EXPORT strideTargets NAMESPACE stride:: DESTINATION ${STRIDE_INSTALL_CMAKEDIR})
 include(CMakePackageConfigHelpers)
