@@ -54,6 +54,7 @@ add_subdirectory(optimize)    # problems, objectives, penalties, optimizers, eva
 add_subdirectory(stability)   # step-to-step map, Floquet multipliers, return maps
 add_subdirectory(app)         # the `stride` command
 
+
 # --- install: libraries, headers, the `stride` command, the shipped models and
 # the CMake package (find_package(stride); docs/extending.md) ---
 # stride::stride links every library; stride::stride_<module> one of them.
@@ -99,4 +100,28 @@ if(STRIDE_BUILD_TESTS)
 endif()
 if(STRIDE_FUZZ)
   add_subdirectory(fuzz)        # libFuzzer harnesses of the loaders (fuzz/README.md)
+endif()
+
+# The Python package `stride` (pybind11; docs/python.md). On when Debian's
+# pybind11 and python3 are found; off in sanitized and fuzzing builds (an
+# instrumented extension would need the sanitizer runtime preloaded into python3).
+if(STRIDE_SANITIZE OR STRIDE_FUZZ)
+  set(python_default OFF)
+else()
+  set(python_default ON)
+endif()
+option(STRIDE_PYTHON "Build the Python module `stride` (needs pybind11)" ${python_default})
+if(STRIDE_PYTHON)
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)  # Debian's, where python3-numpy is (not a pyenv one)
+  endif()
+  find_package(Python3 COMPONENTS Interpreter Development.Module)
+  if(Python3_FOUND)
+    find_package(pybind11 2.6 CONFIG)
+  endif()
+  if(Python3_FOUND AND pybind11_FOUND)
+    add_subdirectory(python)    # the Python module: models, simulations, stepping, optimization, results
+  else()
+    message(STATUS "stride: the Python module is not built (pybind11-dev and python3-dev not found)")
+  endif()
 endif()

@@ -5,6 +5,9 @@
 # yaml-cpp and NLopt are Debian's uninstrumented libraries; ASan and UBSan work
 # with them, and TSan sees only the instrumented (stride) side.
 #
+# Either one turns the Python module off by default (STRIDE_PYTHON,
+# CMakeLists.txt): python3 is not instrumented.
+#
 # STRIDE_FUZZ (clang only): adds libFuzzer's coverage instrumentation to every
 # target and builds the harnesses in fuzz/. Use together with
 # STRIDE_SANITIZE=address,undefined so that a fuzzed input that corrupts

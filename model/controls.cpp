@@ -7,6 +7,7 @@
 namespace stride {
 
 double ControlValues::excitation(int channel, double t, double phaseShift) const {
+    if (!held.empty()) return held[static_cast<std::size_t>(channel) * 2 + (phaseShift != 0.0 ? 1 : 0)];
     const double T = strideDuration;
     double phase = t / T + phaseShift;  // in strides
     phase -= std::floor(phase);

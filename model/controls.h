@@ -17,6 +17,10 @@ struct ControlValues {
     double armAmplitude = 0.0;         // A_arm [N]
     double armPhase = 0.0;             // phi_arm [rad]
     double mtpStiffness = 30.0;        // k_mtp [N m/rad]
+    // A feedback controller's excitations (the Python module's Stepper): when
+    // not empty, channels x 2 values (right, left side), held constant in
+    // place of the pattern until changed.
+    std::vector<double> held;
 
     // Excitation of `channel` at time t, with the pattern shifted by
     // `phaseShift` strides (0 right side, 0.5 left side): u(t + phaseShift T).

@@ -85,6 +85,8 @@ std::unique_ptr<CostTerm> makeCostTerm(const Config& c) {
     if (!c.isMap()) c.fail("a cost term is a map with a `type:`");
     const std::string type = c.string("type");
     const auto* f = CostTermRegistry::instance().find(type);
+    if (!f && type == "Python")
+        c["type"].fail("a Python cost term runs only from the Python module (stride.optimize; docs/python.md)");
     if (!f) {
         std::string known;
         for (const auto& t : CostTermRegistry::instance().types()) known += (known.empty() ? "" : ", ") + t;

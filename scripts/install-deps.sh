@@ -3,6 +3,8 @@
 set -euo pipefail
 pkgs=(build-essential cmake libsimbody-dev libeigen3-dev libnlopt-cxx-dev libyaml-cpp-dev
       libgtest-dev libbenchmark-dev python3-matplotlib
+      # the Python module `stride` (python/, docs/python.md) and its pytest tests
+      pybind11-dev python3-pybind11 python3-dev python3-numpy python3-pytest
       # optimization over MPI ranks (docs/cluster.md)
       libopenmpi-dev openmpi-bin
       # scripts/test-sanitizers.sh: clang and libFuzzer's runtime for fuzz/, llvm-symbolizer

@@ -30,7 +30,8 @@ jobs="$(nproc)"
 configure() {
   local dir="$1"; shift
   mkdir -p "$dir"
-  cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Release "$@" > "$dir/build.log" 2>&1 || { cat "$dir/build.log"; exit 1; }
+  # No Python module: an instrumented extension needs the sanitizer runtime preloaded into python3.
+  cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Release -DSTRIDE_PYTHON=OFF "$@" > "$dir/build.log" 2>&1 || { cat "$dir/build.log"; exit 1; }
 }
 # build DIR TARGETS...
 build() {

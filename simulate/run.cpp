@@ -29,9 +29,14 @@ SimulationSettings settingsFor(const RunnerModel& model, const SimulateOptions& 
 }
 
 SimulationRun simulateSolution(const Solution& solution, const SimulateOptions& opt, Detail detail) {
+    return simulateSolution(solution, RunnerModel::buildFromFile(solution.modelPath), opt, detail);
+}
+
+SimulationRun simulateSolution(const Solution& solution, std::unique_ptr<RunnerModel> model,
+                               const SimulateOptions& opt, Detail detail) {
     SimulationRun run;
     run.solution = solution;
-    run.model = RunnerModel::buildFromFile(solution.modelPath);
+    run.model = std::move(model);
     run.simulator = std::make_unique<StepSimulator>(*run.model, settingsFor(*run.model, opt));
     const bool full = run.simulator->settings().fullStride;
     ReferenceData ref;

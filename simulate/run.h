@@ -33,6 +33,10 @@ SimulationSettings settingsFor(const RunnerModel& model, const SimulateOptions& 
 
 SimulationRun simulateSolution(const Solution& solution, const SimulateOptions& opt,
                                Detail detail = Detail::Full);
+// The same with a model already built (e.g. with model changes) in place of
+// the solution's model file.
+SimulationRun simulateSolution(const Solution& solution, std::unique_ptr<RunnerModel> model,
+                               const SimulateOptions& opt, Detail detail = Detail::Full);
 
 // Create `dir` (and parents) if needed and check that files can be written
 // into it (a probe file is written and removed), before any work is spent.

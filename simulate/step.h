@@ -66,6 +66,12 @@ public:
 
     // Names of the OutputSource values in Sample::outputs.
     const std::vector<std::string>& outputNames() const { return outputNames_; }
+    // What simulate() records of a State realized to Stage::Dynamics.
+    Sample sample(const SimTK::State& s, Detail detail = Detail::Full) const {
+        Sample out;
+        record(s, detail, out);
+        return out;
+    }
 
 private:
     void record(const SimTK::State& s, Detail detail, Sample& out) const;
