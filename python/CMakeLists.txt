@@ -45,7 +45,7 @@ install(FILES ${STRIDE_PYTHON_SOURCES} DESTINATION ${STRIDE_PYTHON_INSTALL_DIR}/
 
 # pytest under ctest, with the interpreter the module was built for.
 if(STRIDE_BUILD_TESTS)
-  foreach(t model simulate errors stepper optimize)
+  foreach(t model simulate errors stepper optimize examples)
     add_test(NAME python_${t}
       COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_${t}.py
       WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
