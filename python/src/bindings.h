@@ -8,6 +8,7 @@
 
 #include "common/config.h"
 #include "model/runner_model.h"
+#include "simulate/run.h"
 
 namespace stride::python {
 
@@ -29,6 +30,13 @@ struct PyModel {
 
 // A `model_changes:` list from Python data or from a file that holds one.
 Config modelChanges(py::object changes);
+
+// A Solution object, or the solution file a str or os.PathLike names.
+Solution solutionOf(py::handle solution);
+// The options of `stride simulate` from keyword arguments (None: the model's
+// setting); out-of-range values are InputErrors naming the argument.
+SimulateOptions simulateOptions(py::object reference, py::object emg, py::object fullStride,
+                                py::object integrator, py::object accuracy, py::object maxStep);
 
 void bindErrors(py::module_& m);
 void bindModel(py::module_& m);

@@ -56,6 +56,11 @@ py::dict muscleEntry(const Config& tree, const std::string& group) {
     return merged;
 }
 
+MuscleInfo muscleInfo(const PyModel& p, const Muscle* x) {
+    return {x->name(), x->group(), x->side(), x->channel(), x->pcsa(), x->maxIsometricForce(),
+            x->optimalFiberLength(), x->tendonSlackLength(), x->mass(), muscleEntry(p.tree, x->group())};
+}
+
 std::string yamlText(const Config& c) {
     YAML::Emitter out;
     out << c.node();
@@ -173,18 +178,12 @@ void bindModel(py::module_& m) {
         })
         .def_property_readonly("muscles", [](const PyModel& p) {
             std::vector<MuscleInfo> out;
-            for (const Muscle* x : p.built->muscles())
-                out.push_back({x->name(), x->group(), x->side(), x->channel(), x->pcsa(), x->maxIsometricForce(),
-                               x->optimalFiberLength(), x->tendonSlackLength(), x->mass(),
-                               muscleEntry(p.tree, x->group())});
+            for (const Muscle* x : p.built->muscles()) out.push_back(muscleInfo(p, x));
             return out;
         })
         .def("muscle", [](const PyModel& p, const std::string& name) {
             for (const Muscle* x : p.built->muscles())
-                if (x->name() == name)
-                    return MuscleInfo{x->name(), x->group(), x->side(), x->channel(), x->pcsa(),
-                                      x->maxIsometricForce(), x->optimalFiberLength(), x->tendonSlackLength(),
-                                      x->mass(), muscleEntry(p.tree, x->group())};
+                if (x->name() == name) return muscleInfo(p, x);
             throw py::key_error("the model has no muscle '" + name + "'");
         }, py::arg("name"), "one muscle by name, e.g. 'VAS_r'")
         .def_property_readonly("output_names", [](const PyModel& p) {

@@ -19,13 +19,15 @@ struct PySimulation {
     std::string provenance;
 };
 
+}  // namespace
+
 Solution solutionOf(py::handle solution) {
     if (py::isinstance<Solution>(solution)) return solution.cast<Solution>();
     return Solution::loadFile(pathOf(solution));
 }
 
-SimulateOptions optionsOf(py::object reference, py::object emg, py::object fullStride, py::object integrator,
-                          py::object accuracy, py::object maxStep) {
+SimulateOptions simulateOptions(py::object reference, py::object emg, py::object fullStride, py::object integrator,
+                                py::object accuracy, py::object maxStep) {
     SimulateOptions o;
     if (!reference.is_none()) o.referenceFile = py::str(reference);
     if (!emg.is_none()) o.emgFile = py::str(emg);
@@ -43,8 +45,6 @@ SimulateOptions optionsOf(py::object reference, py::object emg, py::object fullS
     }
     return o;
 }
-
-}  // namespace
 
 void bindSimulate(py::module_& m) {
     py::class_<PySimulation>(m, "SimulationRun")
@@ -71,7 +71,7 @@ void bindSimulate(py::module_& m) {
     m.def("simulate", [](py::object solution, py::object model, py::object reference, py::object emg,
                          py::object fullStride, py::object integrator, py::object accuracy, py::object maxStep) {
         const Solution sol = solutionOf(solution);
-        const SimulateOptions opt = optionsOf(reference, emg, fullStride, integrator, accuracy, maxStep);
+        const SimulateOptions opt = simulateOptions(reference, emg, fullStride, integrator, accuracy, maxStep);
         auto out = std::make_unique<PySimulation>();
         out->provenance = py::isinstance<Solution>(solution) ? "solution: (Python object)"
                                                             : "solution: " + pathOf(solution);

@@ -5,6 +5,9 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "bindings.h"
 #include "convert.h"
 #include "simulate/run.h"
@@ -175,13 +178,9 @@ void bindStepper(py::module_& m) {
                         "excitation pattern drives it until set_excitations() holds values of your own.")
         .def(py::init([](py::object solution, py::object model, py::object integrator, py::object accuracy,
                          py::object maxStep) {
-                 const Solution sol = py::isinstance<Solution>(solution)
-                                          ? solution.cast<Solution>()
-                                          : Solution::loadFile(pathOf(solution));
-                 SimulateOptions opt;
-                 if (!integrator.is_none()) opt.integrator = py::str(integrator);
-                 if (!accuracy.is_none()) opt.accuracy = accuracy.cast<double>();
-                 if (!maxStep.is_none()) opt.maxStep = maxStep.cast<double>();
+                 const Solution sol = solutionOf(solution);
+                 const SimulateOptions opt = simulateOptions(py::none(), py::none(), py::none(), integrator,
+                                                             accuracy, maxStep);
                  const Config* tree = model.is_none() ? nullptr : &model.cast<PyModel&>().tree;
                  py::gil_scoped_release release;
                  auto built = tree ? RunnerModel::build(*tree) : RunnerModel::buildFromFile(sol.modelPath);
