@@ -35,16 +35,28 @@ OBJECTIVE = pathlib.Path(__file__).resolve().parent / "bench_objective.py"
 
 
 def bench_simulation(repeat):
+    """Rounds alternate which path goes first; the median and the minimum of
+    each path are reported (on a loaded machine the minimum is the steadier
+    estimate of the work itself)."""
     stride.simulate(SOLUTION)  # warm up (page cache, first-touch allocations)
     py, cpp = [], []
-    for _ in range(repeat):
+
+    def python_path():
         t0 = time.perf_counter()
         sim = stride.simulate(SOLUTION)
         sim.states, sim.outputs, sim.stride, sim.summary
         py.append(time.perf_counter() - t0)
+
+    def cpp_path():
         cpp.extend(stride._core._bench_cpp_simulate(str(SOLUTION), 1))
+
+    for r in range(repeat):
+        for f in ((python_path, cpp_path) if r % 2 == 0 else (cpp_path, python_path)):
+            f()
     return {"python_s": statistics.median(py), "cpp_s": statistics.median(cpp),
-            "ratio_python_over_cpp": statistics.median(py) / statistics.median(cpp), "repeat": repeat}
+            "ratio_python_over_cpp": statistics.median(py) / statistics.median(cpp),
+            "python_min_s": min(py), "cpp_min_s": min(cpp), "ratio_of_minima": min(py) / min(cpp),
+            "repeat": repeat}
 
 
 def experiment_text(with_python):
@@ -107,7 +119,9 @@ def main():
         return
     s, o = result["simulation"], result["optimization"]
     print(f"simulation, whole step: Python {1000 * s['python_s']:.1f} ms, C++ {1000 * s['cpp_s']:.1f} ms, "
-          f"ratio {s['ratio_python_over_cpp']:.3f} (median of {s['repeat']}; bar <= 1.05)")
+          f"ratio {s['ratio_python_over_cpp']:.3f} (medians of {s['repeat']}); minima "
+          f"{1000 * s['python_min_s']:.1f} and {1000 * s['cpp_min_s']:.1f} ms, ratio {s['ratio_of_minima']:.3f} "
+          f"(bar <= 1.05)")
     for i, r in enumerate(o["rounds"]):
         print(f"optimization {o['seconds']:g} s on {o['threads']} threads, round {i}: "
               f"{r['plain']['eval_per_s']:.1f} eval/s without the Python term, "
