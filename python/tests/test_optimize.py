@@ -25,6 +25,8 @@ def experiment(tmp_path, **replace):
 
 
 def test_a_python_objective_in_a_short_optimization(tmp_path):
+    # (The workers call the term while this thread waits in optimize: were the
+    # GIL not released there, the first call would never return.)
     run = stride.optimize(experiment(tmp_path), tmp_path / "two", threads=2)
     assert set(["best.yaml", "history.csv", "summary.yaml", "stride.csv"]) <= {p.name for p in (tmp_path / "two").iterdir()}
     h = run.history
@@ -69,3 +71,16 @@ def test_the_command_line_says_python_terms_need_the_module(tmp_path, stride_exe
     p = experiment(tmp_path)
     r = subprocess.run([stride_exe, "optimize", str(p), "-o", str(tmp_path / "cli")], capture_output=True, text=True)
     assert r.returncode == 2 and "Python" in r.stderr
+
+
+def test_the_same_files_as_the_command(tmp_path, root, stride_exe):
+    """stride.optimize is the job of `stride optimize`: same seed, same best.yaml and history."""
+    exp = root / "test" / "data" / "tiny_experiment.yaml"
+    subprocess.run([stride_exe, "optimize", str(exp), "-o", str(tmp_path / "cli"), "--threads", "2", "--quiet"],
+                   check=True, capture_output=True)
+    run = stride.optimize(exp, tmp_path / "py", threads=2)
+    assert (tmp_path / "py" / "best.yaml").read_text() == (tmp_path / "cli" / "best.yaml").read_text()
+    cli = stride.read_run(tmp_path / "cli")
+    assert run.history.names == cli.history.names
+    cols = [n for n in cli.history.names if n != "wall_time_s"]
+    np.testing.assert_array_equal(run.history[cols].data, cli.history[cols].data)

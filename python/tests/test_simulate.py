@@ -102,3 +102,18 @@ def test_a_fall_is_a_status(solution_file):
     # An initial pose with the other foot below the ground is a status too.
     sol.initial_angles_deg = dict(sol.initial_angles_deg, trunk=40.0)
     assert stride.simulate(sol).status == "invalid_initial_state"
+
+
+def test_written_files_read_back_as_a_run(solution_file, tmp_path):
+    sim = stride.simulate(solution_file)
+    sim.write(tmp_path)
+    run = stride.read_run(tmp_path)
+    # The files hold every number exactly (shortest round-trip text).
+    for name in ("states", "outputs", "stride"):
+        ours, read = getattr(sim, name), getattr(run, name)
+        assert read.names == ours.names, name
+        np.testing.assert_array_equal(read.data, ours.data)
+    assert run.summary == sim.summary
+    assert run.best is None and run.history is None
+    with pytest.raises(FileNotFoundError):
+        stride.read_run(tmp_path / "missing")
