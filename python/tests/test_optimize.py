@@ -84,3 +84,17 @@ def test_the_same_files_as_the_command(tmp_path, root, stride_exe):
     assert run.history.names == cli.history.names
     cols = [n for n in cli.history.names if n != "wall_time_s"]
     np.testing.assert_array_equal(run.history[cols].data, cli.history[cols].data)
+
+
+def test_a_term_from_an_importable_module(tmp_path, monkeypatch):
+    monkeypatch.syspath_prepend(str(DATA))
+    import objective
+    before = len(objective.calls)
+    p = experiment(tmp_path)
+    p.write_text(p.read_text().replace(f"file: {DATA / 'objective.py'}", "module: objective"))
+    run = stride.optimize(p, tmp_path / "o", threads=2)
+    # Called in this process, once for each completed step of the 9 evaluations
+    # (and once more at the start when a term scales by its initial value).
+    ok = len(objective.calls) - before
+    assert 9 <= ok <= 10 and set(objective.calls[before:]) == {"ok"}
+    assert "vas" in run.history
