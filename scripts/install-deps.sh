@@ -6,6 +6,8 @@ pkgs=(build-essential cmake libsimbody-dev libeigen3-dev libnlopt-cxx-dev libyam
       # the YAML reader of the study scripts (studies/stride_plots/readers.py), stride animate's
       # GIF frames (matplotlib's Pillow writer); the export and animate tests read YAML
       python3-pil python3-yaml
+      # the Python module `stride` (python/, docs/python.md) and its pytest tests
+      pybind11-dev python3-pybind11 python3-dev python3-numpy python3-pytest
       # optimization over MPI ranks (docs/cluster.md)
       libopenmpi-dev openmpi-bin
       # scripts/test-sanitizers.sh: clang and libFuzzer's runtime for fuzz/, llvm-symbolizer
