@@ -57,7 +57,7 @@ def test_tables_have_named_columns_consistent_with_the_summary(solution_file):
     assert np.all(np.diff(t) > 0) and t[-1] == pytest.approx(sim.end_time, abs=1e-9)
     assert len(sim.outputs) == len(st)
     # The step's forward speed: the hip's (trunk origin's) x travel over the step.
-    x = st["/jointset/" + "pelvis_tx" + "/value"] if "/jointset/pelvis_tx/value" in st else st[st.names[2]]
+    x = st["/jointset/ground_pelvis/pelvis_tx/value"]
     assert sim.summary["speed_m_per_s"] == pytest.approx((x[-1] - x[0]) / (t[-1] - t[0]), rel=0.05)
 
 
@@ -97,7 +97,7 @@ def test_a_fall_is_a_status(solution_file):
     assert sim.status == "fell" and not sim.ok
     assert sim.end_time < sim._run.target_time
     assert "hip height below the fall limit" in sim.reason
-    y = sim.states["/jointset/trunk_y/value"]
+    y = sim.states["/jointset/ground_pelvis/pelvis_ty/value"]
     assert y[-1] < y[0] - 0.2
     # An initial pose with the other foot below the ground is a status too.
     sol.initial_angles_deg = dict(sol.initial_angles_deg, trunk=40.0)
