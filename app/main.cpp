@@ -103,13 +103,15 @@ int simulate(const std::vector<std::string>& args) {
         else if (a == "--full-stride") opt.fullStride = 1;
         else if (a == "--integrator") opt.integrator = optionValue(args, i);
         else if (a == "--accuracy") opt.accuracy = numberOption(args, i, false, 1e-14, 1);
+        else if (a == "--fixed-steps") opt.fixedSteps = static_cast<int>(numberOption(args, i, true, 0, 1e6));
         else if (!a.empty() && a[0] == '-') throw stride::InputError("", 0, a, "unknown option");
         else if (solutionFile.empty()) solutionFile = a;
         else throw stride::InputError("", 0, a, "unexpected argument");
     }
     if (solutionFile.empty() || outDir.empty()) {
         std::cerr << "usage: stride simulate SOLUTION.yaml -o DIR [--reference REF.csv] [--emg EMG.csv]\n"
-                     "                       [--full-stride] [--integrator NAME] [--accuracy A]\n";
+                     "                       [--full-stride] [--integrator NAME] [--accuracy A]\n"
+                     "                       [--fixed-steps N]  (0: adaptive steps)\n";
         return 2;
     }
     const stride::Solution solution = stride::Solution::loadFile(solutionFile);

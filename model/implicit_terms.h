@@ -42,6 +42,11 @@ struct ImplicitJacobians {
     DenseMatrix dQdz;              // nu x nz
     DenseMatrix dzdotDq;           // nz x nq
     std::vector<double> dzdotDz;   // nz: the diagonal of d(zdot)/dz
+    // Half-width (a fraction) of a window around each element's kinks in
+    // which its terms are blended to stay continuous; 0 (the default) gives
+    // the exact partials. The fixed-step mode sets it, so that the integrated
+    // step is a smooth function of the inputs (simulate/settings.h).
+    double kinkHalfWidth = 0;
 
     void resize(int nq, int nu, int nz);
     void setZero();

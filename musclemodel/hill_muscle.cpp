@@ -193,11 +193,12 @@ void HillMuscle::addImplicitJacobians(const SimTK::State& s, const SimTK::Simbod
         return;
     }
 
-    jac.dzdotDz[zl] += hill::fiberVelocityLengthJacobian(p_, pos.mtLength, d.activation, d.fiberLength);
+    jac.dzdotDz[zl] += hill::fiberVelocityLengthJacobianAcrossKink(p_, pos.mtLength, d.activation, d.fiberLength,
+                                                                   jac.kinkHalfWidth);
     // F_SE(L_MT - L_CE): dF/dL_MT = -dF/dL_CE = kT.
     const double kT = -hill::tendonForceFiberSlope(p_, pos.mtLength, d.fiberLength);
     const hill::FiberVelocityPartials v =
-        hill::fiberVelocityPartials(p_, d.tendonForce, d.activation, d.fiberLength);
+        hill::fiberVelocityPartialsAcrossKink(p_, d.tendonForce, d.activation, d.fiberLength, jac.kinkHalfWidth);
     for (std::size_t j = 0; j < n; ++j) {
         const HillPathCoordinate& cj = coordinates_[j];
         // Q_j = -F_SE G_j, G_j = dL_MT/dq_j.

@@ -190,10 +190,32 @@ FiberVelocityPartials fiberVelocityPartials(const HillParameters& p, double tend
     return out;
 }
 
+FiberVelocityPartials fiberVelocityPartialsAcrossKink(const HillParameters& p, double tendonForce,
+                                                      double activation, double fiberLength,
+                                                      double halfWidth) {
+    const double a = std::max(activation, p.activationMin);
+    const double kink = a * p.maxIsometricForce * forceLength(p, fiberLength / p.optimalFiberLength);
+    const double lo = kink * (1 - halfWidth), hi = kink * (1 + halfWidth);
+    if (!p.forceVelocity || !(halfWidth > 0) || !(tendonForce > lo && tendonForce < hi))
+        return fiberVelocityPartials(p, tendonForce, activation, fiberLength);
+    const FiberVelocityPartials below = fiberVelocityPartials(p, lo, activation, fiberLength);
+    const FiberVelocityPartials above = fiberVelocityPartials(p, hi, activation, fiberLength);
+    const double w = (tendonForce - lo) / (hi - lo);
+    FiberVelocityPartials out = fiberVelocityPartials(p, tendonForce, activation, fiberLength);
+    out.dForce = (1 - w) * below.dForce + w * above.dForce;
+    out.dFiberLength = (1 - w) * below.dFiberLength + w * above.dFiberLength;
+    return out;
+}
+
 double fiberVelocityLengthJacobian(const HillParameters& p, double mtLength, double activation,
                                    double fiberLength) {
+    return fiberVelocityLengthJacobianAcrossKink(p, mtLength, activation, fiberLength, 0.0);
+}
+
+double fiberVelocityLengthJacobianAcrossKink(const HillParameters& p, double mtLength, double activation,
+                                             double fiberLength, double halfWidth) {
     const double F = tendonForce(p, mtLength, fiberLength);
-    const FiberVelocityPartials d = fiberVelocityPartials(p, F, activation, fiberLength);
+    const FiberVelocityPartials d = fiberVelocityPartialsAcrossKink(p, F, activation, fiberLength, halfWidth);
     return d.dFiberLength + d.dForce * tendonForceFiberSlope(p, mtLength, fiberLength);
 }
 

@@ -116,11 +116,24 @@ struct FiberVelocityPartials {
 };
 FiberVelocityPartials fiberVelocityPartials(const HillParameters& p, double tendonForce,
                                             double activation, double fiberLength);
+// The same partials for an integrator's Jacobian, continuous across the
+// force-velocity kink at v = 0 (F_SE = a Fo F_iso, where dv/dF jumps from
+// the concentric to the eccentric branch's slope): within +-halfWidth F_iso of
+// the kink, the partials at the window's two edges blended linearly in the
+// force. Outside the window they are fiberVelocityPartials exactly; the
+// velocity itself is never changed (only what a W-method's matrix is built
+// from, which any matrix serves without loss of order).
+FiberVelocityPartials fiberVelocityPartialsAcrossKink(const HillParameters& p, double tendonForce,
+                                                      double activation, double fiberLength,
+                                                      double halfWidth);
 
 // d(dL_CE/dt)/dL_CE at fixed L_MT and a, through both F_SE(L_MT, L_CE) and
 // F_iso(L_CE): the 1x1 Jacobian an implicit treatment of L_CE needs [1/s].
 double fiberVelocityLengthJacobian(const HillParameters& p, double mtLength, double activation,
                                    double fiberLength);
+// The same with the partials blended across the kink (halfWidth as above).
+double fiberVelocityLengthJacobianAcrossKink(const HillParameters& p, double mtLength, double activation,
+                                             double fiberLength, double halfWidth);
 
 // The L_CE at which the CC is isometric: F_SE(L_MT, L_CE) = a Fo F_iso(L_CE),
 // a floored at a_min as in fiberVelocity, so its velocity there is 0.

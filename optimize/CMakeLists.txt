@@ -12,6 +12,8 @@ add_library(stride_optimizers
   simulated_annealing.cpp
   cmaes.cpp
   nlopt_optimizer.cpp
+  finite_differences.cpp
+  nlopt_gradient.cpp
   optimizer_registry.cpp
 )
 target_include_directories(stride_optimizers PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
@@ -42,6 +44,11 @@ add_library(stride_optimize
   objectives/grf_impulse.cpp
   objectives/target_speed.cpp
   objectives/speed_range.cpp
+  constraint.cpp
+  constraints/periodicity.cpp
+  constraints/vertical_periodicity.cpp
+  constraints/grf_impulse.cpp
+  constraints/speed.cpp
 )
 target_include_directories(stride_optimize PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(stride_optimize PUBLIC stride_optimizers stride_simulate)

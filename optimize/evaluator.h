@@ -24,6 +24,12 @@ struct Evaluation {
     double cost = 0.0;
     std::vector<double> parts;  // weighted terms of the cost, named by partNames()
     int status = 0;             // 0 ok, else a failure code of the problem
+    // The problem's constraints (optimize/constraint.h), normalized: each
+    // equality should be 0, each inequality <= 0. `penalty` is the part of
+    // `cost` they contribute for optimizers that do not hold constraints
+    // (cost - penalty is the objective alone). Empty without constraints.
+    std::vector<double> equalities, inequalities;
+    double penalty = 0;
 };
 
 // The cost an optimizer ranks by: NaN and +-inf become the largest finite

@@ -10,6 +10,7 @@
 #include "common/plugins.h"
 #include "model/builtin_elements.h"
 #include "model/runner_model.h"
+#include "optimize/constraint.h"
 #include "optimize/cost_term.h"
 #include "optimize/model_changes.h"
 #include "optimize/option_reading.h"
@@ -19,7 +20,7 @@ namespace stride {
 Experiment Experiment::loadFile(const std::string& path, const SweepVariant* variant) {
     const Config c = Config::loadFile(path);
     c.allowOnly({"name", "description", "plugins", "model", "model_changes", "start", "start_excitations",
-                 "start_excitation_scale", "reference", "variables", "cost", "failure", "simulation",
+                 "start_excitation_scale", "reference", "variables", "cost", "constraints", "failure", "simulation",
                  "optimizer", "budget", "seed", "checkpoint", "sweep", "bound_rule"});
     // Built-in types first, so that a plugin's type of the same name replaces
     // the built-in one; then the plugins, before any model or term is made.
@@ -135,12 +136,21 @@ Experiment Experiment::loadFile(const std::string& path, const SweepVariant* var
     }
     if (c.has("reference")) e.referencePath = readable("reference");
     for (const auto& t : e.costTerms) makeCostTerm(t);  // unknown types and bad options, before any work
+    if (c.has("constraints")) {
+        const Config list = c["constraints"];
+        if (!list.isSequence()) list.fail("expected a list of constraints, each a map with a `type:`");
+        for (std::size_t i = 0; i < list.size(); ++i) {
+            e.constraints.push_back(list.at(i));
+            makeConstraint(list.at(i));
+        }
+    }
     if (c.has("simulation")) {
         const Config s = c["simulation"];
-        s.allowOnly({"integrator", "accuracy", "full_stride"});
+        s.allowOnly({"integrator", "accuracy", "full_stride", "fixed_steps"});
         e.simulation.integrator = s.string("integrator", "");
         if (s.has("accuracy")) e.simulation.accuracy = s.inRange("accuracy", 1e-14, 1);
         if (s.has("full_stride")) e.simulation.fullStride = s.boolean("full_stride") ? 1 : 0;
+        if (s.has("fixed_steps")) e.simulation.fixedSteps = readFixedSteps(s);
     }
     e.optimizer = c["optimizer"];
     if (c.has("budget")) {

@@ -57,6 +57,7 @@ struct Experiment {
     Solution start;               // initial guess, and the values of fixed quantities
     DesignVariables variables;
     std::vector<Config> costTerms;
+    std::vector<Config> constraints;  // the `constraints:` list (optimize/constraint.h)
     std::vector<double> costScales;  // filled by the job (scale "initial"), one per term
     FailureCost failure;
     std::string referencePath;    // empty: none

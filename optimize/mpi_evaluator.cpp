@@ -502,6 +502,9 @@ void MpiBatchEvaluator::evaluate(const std::vector<std::vector<double>>& xs, std
             ev.status = u.get<int>();
             ev.cost = u.get<double>();
             ev.parts = u.getDoubles();
+            ev.equalities = u.getDoubles();
+            ev.inequalities = u.getDoubles();
+            ev.penalty = u.get<double>();
             const double queuedSeconds = u.get<double>();
             const double seconds = u.get<double>();
             const double cpuSeconds = u.get<double>();
@@ -654,6 +657,9 @@ void serveMpiLeader(MPI_Comm comm, std::vector<JobPart>& parts, int threads) {
                 result.put<int>(d.evaluation.status);
                 result.put<double>(d.evaluation.cost);
                 result.putDoubles(d.evaluation.parts);
+                result.putDoubles(d.evaluation.equalities);
+                result.putDoubles(d.evaluation.inequalities);
+                result.put<double>(d.evaluation.penalty);
                 result.put<double>(d.queuedSeconds);
                 result.put<double>(d.seconds);
                 result.put<double>(d.cpuSeconds);

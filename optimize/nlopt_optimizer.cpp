@@ -44,7 +44,7 @@ NloptOptions NloptOptions::fromConfig(const Config& c) {
         c["algorithm"].fail("unknown NLopt algorithm '" + o.algorithm +
                             "' (use NLopt's name without NLOPT_, e.g. LN_BOBYQA, LN_SBPLX, GN_CRS2_LM)");
     if (needsGradient(o.algorithm))
-        c["algorithm"].fail("'" + o.algorithm + "' needs gradients; the problem has none (use an LN_ or GN_ algorithm)");
+        c["algorithm"].fail("'" + o.algorithm + "' needs gradients: of the derivative-based algorithms, the LD_ ones are offered (finite differences)");
     if (c.has("local_algorithm")) {
         o.localAlgorithm = c.string("local_algorithm");
         if (!takesLocalOptimizer(o.algorithm))

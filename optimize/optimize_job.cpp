@@ -85,6 +85,39 @@ private:
     std::chrono::steady_clock::time_point start_;
 };
 
+// The best cost after `evaluations` (the last history row at or before it),
+// or +inf before the first row.
+double bestAt(const Table& history, double evaluations) {
+    double best = std::numeric_limits<double>::infinity();
+    for (const auto& row : history.rows)
+        if (row[0] <= evaluations) best = row[1];
+    return best;
+}
+
+// The convergence report of a run: what the start cost, how much the best
+// cost fell over the last 10 % and 50 % of the evaluations (relative to the
+// final best), and the optimizer's own figures.
+std::string convergenceReport(const Table& history, const OptimizationResult& result, const Evaluation& start,
+                              const std::vector<std::string>& names) {
+    std::ostringstream o;
+    o << "  convergence:\n";
+    o << "    start_cost: " << formatDouble(start.cost) << "\n";
+    o << "    start_parts:\n";
+    for (std::size_t i = 0; i < names.size() && i < start.parts.size(); ++i)
+        o << "      " << names[i] << ": " << formatDouble(start.parts[i]) << "\n";
+    const double E = static_cast<double>(result.evaluations);
+    const double last = bestAt(history, E);
+    for (const auto& [label, fraction] : {std::pair{"last_10_percent", 0.9}, std::pair{"last_50_percent", 0.5}}) {
+        const double before = bestAt(history, std::floor(fraction * E));
+        const double drop = std::isfinite(before) && std::isfinite(last) && last != 0
+                                ? (before - last) / std::fabs(last)
+                                : std::numeric_limits<double>::quiet_NaN();
+        o << "    best_cost_drop_" << label << ": " << formatDouble(drop) << "  # relative to the final best\n";
+    }
+    for (const auto& [key, value] : result.report) o << "    " << key << ": " << value << "\n";
+    return o.str();
+}
+
 std::string formatDuration(double s) {
     char buf[32];
     if (s < 0) return "?";
@@ -251,6 +284,7 @@ OptimizationOutcome runOptimization(JobPart& part, const OptimizeJobOptions& o,
     OptimizationOutcome outcome;
     outcome.best = e.variables.decode(result.bestX, e.start);
     outcome.best.modelPath = e.modelPath;
+    outcome.best.simulation = recordOf(e.simulation);  // re-simulating repeats the optimizer's arithmetic
     double speed = 0;
     std::string simStatus;
     const std::string measures = writeBest(outDir, e, outcome.best, o.experimentFile, &speed, &simStatus);
@@ -266,12 +300,17 @@ OptimizationOutcome runOptimization(JobPart& part, const OptimizeJobOptions& o,
         << "  ranks: " << ranks << "\n"
         << "  seed: " << e.seed << "\n"
         << "  best_cost: " << formatDouble(result.bestCost) << "\n"
-        << "  stop_reason: " << toString(result.reason) << "\n"
+        << "  stop_reason: " << (result.infeasible ? "infeasible" : toString(result.reason)) << "\n"
         << "  stop_detail: \"" << result.detail << "\"\n"
         << "  cost_parts:\n";
     const auto names = evaluator->partNames();
     for (std::size_t i = 0; i < names.size() && i < result.bestEvaluation.parts.size(); ++i)
         opt << "    " << names[i] << ": " << formatDouble(result.bestEvaluation.parts[i]) << "\n";
+    {
+        // The start's evaluation, for the report (not counted: it is not a candidate of the run).
+        RunnerEvaluator probe(e);
+        opt << convergenceReport(history.table(), result, probe.evaluate(e.variables.encode(e.start)), names);
+    }
     outcome.optimizationBlock = opt.str();
     writeFileAtomically(outDir + "/summary.yaml", measures + outcome.optimizationBlock);
     if (!o.quiet)

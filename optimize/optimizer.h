@@ -10,6 +10,7 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "common/config.h"
@@ -88,6 +89,10 @@ struct OptimizationResult {
     std::int64_t evaluations = 0; // of the whole run, across resumes
     StopReason reason = StopReason::Converged;
     std::string detail;           // human-readable, e.g. "tol_fun: ..."
+    // The optimizer's own convergence figures for the summary's
+    // `optimization:` block (gradient norm, violations, ...): key, YAML value.
+    std::vector<std::pair<std::string, std::string>> report;
+    bool infeasible = false;      // a constrained run that ended outside its constraints
 };
 
 class Optimizer {

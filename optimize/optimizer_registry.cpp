@@ -1,6 +1,7 @@
 #include "optimize/optimizer_registry.h"
 
 #include "optimize/cmaes.h"
+#include "optimize/nlopt_gradient.h"
 #include "optimize/nlopt_optimizer.h"
 #include "optimize/simulated_annealing.h"
 
@@ -13,7 +14,10 @@ std::map<std::string, OptimizerFactory> builtIns() {
         return std::make_unique<SimulatedAnnealing>(SimulatedAnnealingOptions::fromConfig(c), c);
     };
     m["cmaes"] = [](const Config& c) { return std::make_unique<Cmaes>(CmaesOptions::fromConfig(c)); };
-    m["nlopt"] = [](const Config& c) {
+    m["nlopt"] = [](const Config& c) -> std::unique_ptr<Optimizer> {
+        // Derivative-based algorithms get finite-difference gradients.
+        if (c.has("algorithm") && NloptGradientOptions::handles(c.string("algorithm")))
+            return std::make_unique<NloptGradientOptimizer>(NloptGradientOptions::fromConfig(c), c);
         return std::make_unique<NloptOptimizer>(NloptOptions::fromConfig(c), c);
     };
     return m;

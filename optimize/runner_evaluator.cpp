@@ -4,7 +4,7 @@
 
 namespace stride {
 
-RunnerEvaluator::RunnerEvaluator(const Experiment& e) : e_(e) {
+RunnerEvaluator::RunnerEvaluator(const Experiment& e) : e_(e), constraints_(e.constraints) {
     model_ = RunnerModel::build(e.model);
     sim_ = std::make_unique<StepSimulator>(*model_, settingsFor(*model_, e.simulation));
     if (!e.referencePath.empty()) {
@@ -23,6 +23,7 @@ RunnerEvaluator::RunnerEvaluator(const Experiment& e) : e_(e) {
 std::vector<std::string> RunnerEvaluator::partNames() const {
     std::vector<std::string> names;
     for (const auto& t : terms_) names.push_back(t->name());
+    if (!constraints_.empty()) names.push_back("constraints");
     names.push_back("failure");
     return names;
 }
@@ -42,9 +43,11 @@ std::vector<double> RunnerEvaluator::rawValues(const Solution& s) {
 Evaluation RunnerEvaluator::evaluate(const std::vector<double>& x) {
     const Solution s = e_.variables.decode(x, e_.start);
     Evaluation ev;
-    ev.parts.assign(terms_.size() + 1, 0.0);
+    const std::size_t nTerms = terms_.size() + (constraints_.empty() ? 0 : 1);
+    ev.parts.assign(nTerms + 1, 0.0);
     const StepResult step = sim_->simulate(s, Detail::Cost);
     if (!step.ok()) {
+        constraints_.failed(ev.equalities, ev.inequalities, 1e3);
         // A failure ranks by how early it failed, above any completed step.
         const double reached = step.targetTime > 0 ? std::min(1.0, step.endTime / step.targetTime) : 0;
         ev.status = static_cast<int>(step.status);
@@ -61,6 +64,11 @@ Evaluation RunnerEvaluator::evaluate(const std::vector<double>& x) {
         const double v = terms_[i]->weighted(ctx);
         ev.parts[i] = v;
         cost += v;
+    }
+    if (!constraints_.empty()) {
+        constraints_.evaluate(ctx, ev.equalities, ev.inequalities, ev.penalty);
+        ev.parts[terms_.size()] = ev.penalty;
+        cost += ev.penalty;
     }
     if (!std::isfinite(cost)) {
         ev.status = static_cast<int>(StepStatus::NonFinite);

@@ -4,6 +4,7 @@
 #pragma once
 #include <memory>
 
+#include "optimize/constraint.h"
 #include "optimize/cost_term.h"
 #include "optimize/evaluator.h"
 #include "optimize/experiment.h"
@@ -27,6 +28,7 @@ private:
     std::unique_ptr<StepSimulator> sim_;
     std::unique_ptr<ReferenceData> reference_;
     std::vector<std::unique_ptr<CostTerm>> terms_;
+    ConstraintSet constraints_;
     MeasureOptions measureOptions_;
 };
 

@@ -128,6 +128,8 @@ Measures computeMeasures(const RunnerModel& model, const StepResult& step, doubl
         });
         const double lo = std::min(prop, brake), hi = std::max(prop, brake);
         m.grfImpulseImbalance = lo > 1e-9 * (1 + hi) ? hi / lo - 1 : 1e3;
+        m.grfPropellingImpulse = prop;
+        m.grfBrakingImpulse = brake;
     }
 
     // Stride curves on a fine grid (the step's sampling) for gait events and GRF measures.

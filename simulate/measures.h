@@ -53,6 +53,9 @@ struct Measures {
     double minCot = analysis::kNaN;     // E_mus / (m dx) [J/(m kg)]
     double maxSpeed = analysis::kNaN;   // -dx / t_f [m/s]
     double grfImpulseImbalance = analysis::kNaN;  // eps_grf: max(|braking|, propelling) / min - 1
+    // The two impulses of the horizontal GRF over the step, both feet [N s]
+    // (not in summary.yaml; the constraint GrfImpulse uses their ratio).
+    double grfPropellingImpulse = analysis::kNaN, grfBrakingImpulse = analysis::kNaN;
     // Against a reference (present when one is given).
     bool hasReference = false;
     std::map<std::string, analysis::Rmse> rmse;  // hip, knee, ankle, grf_x, grf_y

@@ -109,6 +109,7 @@ void Ros2Integrator::initialize(const SimTK::State& initial) {
     for (const ImplicitTermsSource* e : model_.implicitTerms())
         (dynamic_cast<const FootGroundContact*>(e) ? w.contactSources : w.smoothSources).push_back(e);
     w.smoothJ.resize(w.nq, w.nu, w.nz);
+    w.J.kinkHalfWidth = w.smoothJ.kinkHalfWidth = opt_.kinkHalfWidth;
     w.smoothAge = 1 << 30;
     h_ = std::min(opt_.maxStep, 1e-4);
     realize();
@@ -240,13 +241,17 @@ double Ros2Integrator::errorNorm(const double* err, const double* y0, const doub
     return worst;
 }
 
-void Ros2Integrator::stepTo(double tEnd, int stepLimit) {
+void Ros2Integrator::fixedStepTo(double t) {
+    if (t > time()) advance(t, 1, true);
+}
+
+void Ros2Integrator::advance(double tEnd, int stepLimit, bool fixed) {
     Work& w = *w_;
     int taken = 0;
     const double slack = 1e-13 * std::max(1.0, std::fabs(tEnd));
     while (state_.getTime() < tEnd - slack && taken < stepLimit) {
         const double t0 = state_.getTime();
-        double h = std::min({h_, opt_.maxStep, tEnd - t0});
+        double h = fixed ? tEnd - t0 : std::min({h_, opt_.maxStep, tEnd - t0});
         // Do not leave a sliver: stretch the step to tEnd.
         if (tEnd - t0 - h < 0.05 * h) h = tEnd - t0;
         if (!w.jacobianValid) buildJacobian();
@@ -276,7 +281,13 @@ void Ros2Integrator::stepTo(double tEnd, int stepLimit) {
             auto solveW = [&](const double* r, double* k) { solve(r, h, k); };
             wMethodStep(*opt_.method, w.ny, h, w.y0.data(), w.f0.data(), f, solveW, w.kp, w.stage.data(),
                         w.fStage.data(), w.y1.data(), w.err.data());
-            const double norm = errorNorm(w.err.data(), w.y0.data(), w.y1.data());
+            const double norm = fixed ? 0.0 : errorNorm(w.err.data(), w.y0.data(), w.y1.data());
+            if (fixed) {
+                for (int i = 0; i < w.ny; ++i)
+                    if (!std::isfinite(w.y1[i]))
+                        throw std::runtime_error(std::string(opt_.method->name) +
+                                                 " fixed step: non-finite state at t = " + std::to_string(t0));
+            }
             if (norm <= 1.0) {
                 accepted = true;
                 SimTK::Vector& yn = state_.updY();

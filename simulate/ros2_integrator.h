@@ -52,6 +52,9 @@ public:
         // touch down and lift off, are rebuilt at every step, and a rejected
         // attempt refreshes the smooth terms for the next step.
         int smoothJacobianMaxAge = 1;
+        // Passed to the elements' Jacobian terms (ImplicitJacobians::kinkHalfWidth):
+        // > 0 blends them across kinks, for the fixed-step mode.
+        double kinkHalfWidth = 0;
     };
 
     Ros2Integrator(const RunnerModel& model, Options options);
@@ -62,7 +65,10 @@ public:
     // Advance to exactly `t` in adaptive steps, or stop after `stepLimit` steps
     // (the caller checks its caps between calls). Throws std::runtime_error when
     // the step size falls below minStep (a non-finite or diverging state).
-    void stepTo(double t, int stepLimit = 1000);
+    void stepTo(double t, int stepLimit = 1000) { advance(t, stepLimit, false); }
+    // One step to exactly `t`, without error control (the fixed-step mode:
+    // the path is then the same arithmetic for every nearby input).
+    void fixedStepTo(double t);
     // Take one accepted step, of at most maxStep and not beyond tMax.
     void step(double tMax) { stepTo(std::min(tMax, time() + 2 * opt_.maxStep), 1); }
     // Change the longest step from the next step on (the step-size
@@ -79,6 +85,7 @@ public:
 
 private:
     struct Work;
+    void advance(double t, int stepLimit, bool fixed);
     void realize();              // state_ to Acceleration, counts
     void buildJacobian();        // at state_: M, C, K, D
     void factor(double h);       // A = M - g h C - (g h)^2 K

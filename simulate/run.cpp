@@ -8,6 +8,7 @@
 
 #include "common/atomic_file.h"
 #include "common/input_error.h"
+#include "simulate/w_method.h"
 
 namespace stride {
 
@@ -25,10 +26,33 @@ SimulationSettings settingsFor(const RunnerModel& model, const SimulateOptions& 
     if (opt.maxStep > 0) s.maxStep = opt.maxStep;
     if (opt.maxStepFlight > 0) s.maxStepFlight = opt.maxStepFlight;
     if (opt.smoothJacobianSteps > 0) s.smoothJacobianSteps = opt.smoothJacobianSteps;
+    if (opt.fixedSteps >= 0) s.fixedSteps = opt.fixedSteps;
+    if (s.fixedSteps > 0 && !wMethodNamed(s.integrator))
+        throw InputError("", 0, "fixed_steps",
+                         "fixed steps need the ros2 or ros34pw2 integrator, not " + s.integrator);
     return s;
 }
 
-SimulationRun simulateSolution(const Solution& solution, const SimulateOptions& opt, Detail detail) {
+SimulateOptions withRecordedSimulation(SimulateOptions opt, const Solution& s) {
+    const RecordedSimulation& r = s.simulation;
+    if (opt.integrator.empty()) opt.integrator = r.integrator;
+    if (opt.accuracy <= 0) opt.accuracy = r.accuracy;
+    if (opt.fixedSteps < 0) opt.fixedSteps = r.fixedSteps;
+    if (opt.fullStride < 0) opt.fullStride = r.fullStride;
+    return opt;
+}
+
+RecordedSimulation recordOf(const SimulateOptions& opt) {
+    RecordedSimulation r;
+    r.integrator = opt.integrator;
+    r.accuracy = opt.accuracy;
+    r.fixedSteps = opt.fixedSteps;
+    r.fullStride = opt.fullStride;
+    return r;
+}
+
+SimulationRun simulateSolution(const Solution& solution, const SimulateOptions& given, Detail detail) {
+    const SimulateOptions opt = withRecordedSimulation(given, solution);
     SimulationRun run;
     run.solution = solution;
     run.model = RunnerModel::buildFromFile(solution.modelPath);

@@ -17,7 +17,15 @@ struct SimulateOptions {
     double maxStep = 0;         // [s] 0: the model file's setting
     double maxStepFlight = 0;   // [s] 0: the model file's setting
     int smoothJacobianSteps = 0;  // 0: the model file's setting
+    int fixedSteps = -1;          // -1: the model file's setting; 0 adaptive; N fixed steps
 };
+
+// The options with a solution's recorded `simulation:` block filling the
+// fields the options leave unset (options first, then the solution's record,
+// then the model file).
+SimulateOptions withRecordedSimulation(SimulateOptions opt, const Solution& s);
+// The record an optimizer writes into its best.yaml for these options.
+RecordedSimulation recordOf(const SimulateOptions& opt);
 
 struct SimulationRun {
     Solution solution;

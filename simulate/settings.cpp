@@ -7,6 +7,12 @@ const char* const kIntegrators[] = {"ros2", "ros34pw2", "rk_merson", "rk_feldber
                                     "semi_explicit_euler2", "verlet", "explicit_euler"};
 }  // namespace
 
+int readFixedSteps(const Config& block) {
+    const long n = block.integer("fixed_steps");
+    if (n < 0 || n > 1000000) block["fixed_steps"].fail("must be between 0 (adaptive) and 1000000");
+    return static_cast<int>(n);
+}
+
 bool isKnownIntegrator(const std::string& name) {
     for (const char* k : kIntegrators)
         if (name == k) return true;
@@ -27,7 +33,7 @@ SimulationSettings SimulationSettings::fromConfig(const Config& block) {
 
 void SimulationSettings::override(const Config& b) {
     b.allowOnly({"integrator", "accuracy", "max_step", "max_step_flight", "smooth_jacobian_steps", "max_steps", "max_cpu_seconds", "fall",
-                 "contact_threshold_bw", "sample_interval", "full_stride"});
+                 "contact_threshold_bw", "sample_interval", "full_stride", "fixed_steps"});
     if (b.has("integrator")) {
         integrator = b.string("integrator");
         if (!isKnownIntegrator(integrator))
@@ -55,6 +61,7 @@ void SimulationSettings::override(const Config& b) {
     if (b.has("contact_threshold_bw")) contactThresholdBW = b.positive("contact_threshold_bw");
     if (b.has("sample_interval")) sampleInterval = b.positive("sample_interval");
     if (b.has("full_stride")) fullStride = b.boolean("full_stride");
+    if (b.has("fixed_steps")) fixedSteps = readFixedSteps(b);
 }
 
 }  // namespace stride

@@ -9,6 +9,8 @@ namespace stride {
 // The integrators `integrator:` accepts, and the message listing them.
 bool isKnownIntegrator(const std::string& name);
 std::string knownIntegratorsText();
+// The `fixed_steps` key of a block: 0 (adaptive) or a number of steps.
+int readFixedSteps(const Config& block);
 
 struct SimulationSettings {
     std::string integrator = "rk_merson";
@@ -28,6 +30,14 @@ struct SimulationSettings {
     double contactThresholdBW = 0.01;
     double sampleInterval = 0.001;  // [s]
     bool fullStride = false;        // two steps instead of one step + symmetry
+    // ros2 and ros34pw2 only; 0: adaptive steps (the default). N > 0: the step
+    // is integrated in N equal steps without error control (length T/2/N, or
+    // T/N in full-stride mode), and the integrator's Jacobian is blended
+    // across the muscles' force-velocity kink (within +-5 % of the isometric
+    // force). The result is then a smooth function of every input, the stride
+    // duration included, as finite-difference gradients need
+    // (docs/optimization.md); the adaptive arithmetic is not touched.
+    int fixedSteps = 0;
 
     // Read the model file's `simulation:` block (all keys optional).
     static SimulationSettings fromConfig(const Config& block);

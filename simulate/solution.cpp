@@ -8,6 +8,7 @@
 
 #include "common/atomic_file.h"
 #include "model/runner_model.h"
+#include "simulate/settings.h"
 
 namespace stride {
 
@@ -34,7 +35,7 @@ std::string num(double v) {
 
 Solution Solution::load(const Config& c) {
     c.allowOnly({"model", "stride_duration", "arm_swing", "mtp_stiffness", "initial",
-                 "excitations", "notes"});
+                 "excitations", "notes", "simulation"});
     Solution s;
     s.source_ = c;
     s.modelFile = c.string("model");
@@ -59,6 +60,19 @@ Solution Solution::load(const Config& c) {
         const auto v = init.numbers("trunk_velocity", 2);
         s.initialVx = v[0];
         s.initialVy = v[1];
+    }
+    if (c.has("simulation")) {
+        const Config b = c["simulation"];
+        b.allowOnly({"integrator", "accuracy", "fixed_steps", "full_stride"});
+        if (b.has("integrator")) {
+            s.simulation.integrator = b.string("integrator");
+            if (!isKnownIntegrator(s.simulation.integrator))
+                b["integrator"].fail("unknown integrator '" + s.simulation.integrator + "' (" +
+                                     knownIntegratorsText() + ")");
+        }
+        if (b.has("accuracy")) s.simulation.accuracy = b.inRange("accuracy", 1e-14, 1.0);
+        if (b.has("fixed_steps")) s.simulation.fixedSteps = readFixedSteps(b);
+        if (b.has("full_stride")) s.simulation.fullStride = b.boolean("full_stride") ? 1 : 0;
     }
     const Config ex = c["excitations"];
     for (const auto& k : ex.keys()) {
@@ -123,6 +137,14 @@ std::string Solution::toYaml() const {
     o << "  speeds_deg_per_s:\n";
     for (const auto& kv : initialSpeedsDegPerS) o << "    " << kv.first << ": " << num(kv.second) << "\n";
     o << "  trunk_velocity: [" << num(initialVx) << ", " << num(initialVy) << "]  # [m/s]\n";
+    if (!simulation.empty()) {
+        // What the optimizer integrated with; the model file's settings fill the rest.
+        o << "simulation:\n";
+        if (!simulation.integrator.empty()) o << "  integrator: " << simulation.integrator << "\n";
+        if (simulation.accuracy > 0) o << "  accuracy: " << num(simulation.accuracy) << "\n";
+        if (simulation.fixedSteps >= 0) o << "  fixed_steps: " << simulation.fixedSteps << "\n";
+        if (simulation.fullStride >= 0) o << "  full_stride: " << (simulation.fullStride ? "true" : "false") << "\n";
+    }
     o << "excitations:  # 20 nodes per muscle at t_k = k T/20 (node 21 = node 1); left side shifted by T/2\n";
     for (const auto& kv : excitations) {
         o << "  " << kv.first << ": [";

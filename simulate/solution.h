@@ -12,6 +12,17 @@ namespace stride {
 
 class RunnerModel;
 
+// How the step was simulated when the solution was made (an optimizer's
+// settings), so that re-simulating it repeats the same arithmetic; unset
+// fields take the model file's settings. Written as the `simulation:` block.
+struct RecordedSimulation {
+    std::string integrator;  // empty: unset
+    double accuracy = 0;     // 0: unset
+    int fixedSteps = -1;     // -1: unset; 0 adaptive; N steps
+    int fullStride = -1;     // -1: unset; 0 or 1
+    bool empty() const { return integrator.empty() && accuracy == 0 && fixedSteps < 0 && fullStride < 0; }
+};
+
 struct Solution {
     std::string modelFile;   // as written in the file (relative to the solution's folder)
     std::string modelPath;   // resolved path
@@ -26,6 +37,7 @@ struct Solution {
     std::map<std::string, double> initialAnglesDeg;
     std::map<std::string, double> initialSpeedsDegPerS;
     double initialVx = 0.0, initialVy = 0.0;  // trunk (hip) velocity [m/s]
+    RecordedSimulation simulation;
 
     // Read and check a solution file (InputError on bad input). The model's
     // muscle groups are checked against the excitations by controlsFor().

@@ -414,6 +414,11 @@ StepResult StepSimulator::simulateFrom(const SimTK::State& initial, double durat
         o.maxStep = settings_.maxStep;
         o.method = method;
         o.smoothJacobianMaxAge = settings_.smoothJacobianSteps;
+        const int fixedSteps = settings_.fixedSteps;
+        if (fixedSteps > 0) {
+            o.kinkHalfWidth = 0.05;
+            o.smoothJacobianMaxAge = 1;  // no reuse that depends on the path's history
+        }
         Ros2Integrator ros2(model_, o);
         // In flight the equations are smooth (no contact), so a longer step
         // bound may apply there; a foot counts as clear when none of its
@@ -435,7 +440,16 @@ StepResult StepSimulator::simulateFrom(const SimTK::State& initial, double durat
             ros2.initialize(s);
             recorded.emplace_back();
             record(ros2.state(), detail, recorded.back());
-            while (ros2.time() < r.targetTime - 1e-12) {
+            const double tStart = ros2.time();
+            for (int k = 1; k <= fixedSteps; ++k) {
+                const double tk = k == fixedSteps ? r.targetTime : tStart + (r.targetTime - tStart) * k / fixedSteps;
+                ros2.fixedStepTo(tk);
+                if (!withinCaps(ros2.stepsTaken())) break;
+                if (!check(ros2.state())) break;
+                recorded.emplace_back();
+                record(ros2.state(), detail, recorded.back());
+            }
+            while (fixedSteps == 0 && ros2.time() < r.targetTime - 1e-12) {
                 if (flightStep > settings_.maxStep)
                     ros2.setMaxStep(feetClear(ros2.state()) ? flightStep : settings_.maxStep);
                 ros2.step(r.targetTime);
@@ -469,6 +483,11 @@ StepResult StepSimulator::simulateFrom(const SimTK::State& initial, double durat
         return r;
     }
 
+    if (settings_.fixedSteps > 0) {
+        r.status = StepStatus::IntegratorFailed;
+        r.reason = "fixed_steps needs the ros2 or ros34pw2 integrator, not " + settings_.integrator;
+        return r;
+    }
     auto integ = std::make_unique<SimbodyStepper>(sys, settings_, r.targetTime);
     try {
         integ->initialize(s);

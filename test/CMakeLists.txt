@@ -39,6 +39,8 @@ stride_test(test_ros2 SOURCES test_ros2.cpp LIBS stride_simulate stride_muscle_p
 
 # --- optimize ---
 stride_test(test_optimizers SOURCES test_optimizers.cpp LIBS stride_optimizers)
+stride_test(test_gradients SOURCES test_gradients.cpp LIBS stride_optimizers)
+stride_test(test_constraints SOURCES test_constraints.cpp LIBS stride_optimize)
 stride_test(test_objectives SOURCES test_objectives.cpp LIBS stride_optimize)
 stride_test(test_optimize_job SOURCES test_optimize_job.cpp LIBS stride_optimize)
 stride_test(test_sweep SOURCES test_sweep.cpp LIBS stride_optimize)

@@ -705,7 +705,8 @@ TEST(OptimizeOptions, BadValues) {
     EXPECT_EQ(inputErrorOf("type: cmaes\nsigma0: 0\n").key(), "sigma0");
     EXPECT_EQ(inputErrorOf("type: cmaes\nrestart_from: best\n").key(), "restart_from");
     EXPECT_EQ(inputErrorOf("type: nlopt\nalgorithm: LN_NOSUCH\n").key(), "algorithm");
-    EXPECT_EQ(inputErrorOf("type: nlopt\nalgorithm: LD_LBFGS\n").key(), "algorithm");
+    EXPECT_EQ(inputErrorOf("type: nlopt\nalgorithm: LD_NOSUCH\n").key(), "algorithm");
+    EXPECT_EQ(inputErrorOf("type: nlopt\nalgorithm: LD_AUGLAG\n").key(), "local_algorithm");
     EXPECT_EQ(inputErrorOf("type: nlopt\n").key(), "algorithm");
     EXPECT_EQ(inputErrorOf("type: nlopt\nalgorithm: G_MLSL\n").key(), "local_algorithm");
     EXPECT_EQ(inputErrorOf("type: nlopt\nalgorithm: LN_SBPLX\nlocal_algorithm: LN_BOBYQA\n").key(),
