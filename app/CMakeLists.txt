@@ -1,4 +1,4 @@
-add_executable(stride main.cpp bench.cpp)
+add_executable(stride main.cpp bench.cpp gradient_check.cpp)
 target_link_libraries(stride PRIVATE stride_optimize stride_stability stride_simulate stride_model stride_common
   Threads::Threads)
 # `stride bench` finds the shipped running solution here when run outside the source tree.

@@ -6,3 +6,7 @@
 // stride bench [SOLUTION.yaml] [--repeat N] [--json] [--reference-accuracy A] [--thread-runs K]
 //              [--integrator NAME] [--accuracy A]  (the fast configuration; default: the model file's)
 int benchCommand(const std::vector<std::string>& args);
+
+// stride gradient-check EXPERIMENT.yaml [--solution S] [--threads N] [--step H]
+// (app/gradient_check.cpp): finite-difference gradients at two steps and forward vs central.
+int gradientCheckCommand(const std::vector<std::string>& args);

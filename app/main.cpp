@@ -45,6 +45,9 @@ const char* kUsage =
     "        [--threads N] [--states all|mechanical] at heel-strike; CoM-height return map\n"
     "        [--perturb SIZE[,SIZE...]] [--perturb-variable NAME] [--steps N]\n"
     "        [--fd-step REL] [--accuracy A] [--integrator NAME] [--no-figures]\n"
+    "  stride gradient-check EXPERIMENT.yaml finite-difference gradients at steps H and 10 H\n"
+    "        [--solution S] [--threads N]   and forward vs central: median and worst relative\n"
+    "        [--step H]                     difference (default H 1e-6 in the unit box)\n"
     "  stride help                          this text\n"
     "\n"
     "Plugins (shared libraries with more force elements and objectives) are named\n"
@@ -186,6 +189,7 @@ int main(int argc, char** argv) {
         if (cmd == "simulate") return simulate({args.begin() + 1, args.end()});
         if (cmd == "optimize") return optimize({args.begin() + 1, args.end()});
         if (cmd == "bench") return benchCommand({args.begin() + 1, args.end()});
+        if (cmd == "gradient-check") return gradientCheckCommand({args.begin() + 1, args.end()});
         if (cmd == "stability") return stability({args.begin() + 1, args.end()});
         std::cerr << "stride: unknown command '" << cmd << "'\n\n" << kUsage;
         return 2;

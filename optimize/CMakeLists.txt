@@ -14,6 +14,7 @@ add_library(stride_optimizers
   nlopt_optimizer.cpp
   finite_differences.cpp
   nlopt_gradient.cpp
+  chain.cpp
   optimizer_registry.cpp
 )
 target_include_directories(stride_optimizers PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)

@@ -1,5 +1,6 @@
 #include "optimize/optimizer_registry.h"
 
+#include "optimize/chain.h"
 #include "optimize/cmaes.h"
 #include "optimize/nlopt_gradient.h"
 #include "optimize/nlopt_optimizer.h"
@@ -30,6 +31,27 @@ std::map<std::string, OptimizerFactory>& optimizerRegistry() {
 }
 
 std::unique_ptr<Optimizer> makeOptimizer(const Config& node) {
+    if (node.isSequence()) {
+        // A chain (optimize/chain.h): each stage a map, with an optional budget.
+        if (node.size() == 0) node.fail("a chain of optimizers needs at least one stage");
+        std::vector<ChainStage> stages;
+        for (std::size_t k = 0; k < node.size(); ++k) {
+            const Config stage = node.at(k);
+            if (!stage.isMap()) stage.fail("expected a map with the stage's type and options");
+            ChainStage s;
+            YAML::Node options = YAML::Clone(stage.node());
+            if (stage.has("budget")) {
+                const Config b = stage["budget"];
+                b.allowOnly({"evaluations"});
+                s.maxEvaluations = b.integer("evaluations");
+                if (s.maxEvaluations <= 0) b["evaluations"].fail("must be positive");
+                options.remove("budget");
+            }
+            s.optimizer = makeOptimizer(stage.derived(options, stage.path()));
+            stages.push_back(std::move(s));
+        }
+        return std::make_unique<ChainOptimizer>(std::move(stages));
+    }
     if (!node.isMap()) node.fail("expected a map with the optimizer's type and options");
     const std::string type = node.string("type");
     const auto& registry = optimizerRegistry();

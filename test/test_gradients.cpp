@@ -196,3 +196,48 @@ TEST(NloptGradient, ThreadsAndResumeBitIdentical) {
         EXPECT_EQ(resumed.evaluations, one.evaluations);
     }
 }
+
+// A chain: CMA-ES for a fixed budget, then SLSQP from its best. The second
+// stage reaches the vertex; the evaluations are those of both stages; 1 and
+// 3 threads give the same end, and a resume from a checkpoint inside either
+// stage ends bitwise there too.
+TEST(Chain, CmaesThenSlsqpResumesInsideEitherStage) {
+    const std::string yaml =
+        "optimizer:\n"
+        "  - {type: cmaes, sigma0: 0.1, budget: {evaluations: 200}}\n"
+        "  - {type: nlopt, algorithm: LD_SLSQP, ftol_rel: 1e-12, constraint_tolerance: 1e-9}\n";
+    auto chainOf = [](const std::string& text) {
+        return makeOptimizer(Config::loadString(text, "experiment.yaml")["optimizer"]);
+    };
+    auto run = [&](int threads, std::vector<std::string>* checkpoints, const std::string* resume) {
+        ThreadPoolEvaluator pool([] { return std::make_unique<FunctionCandidate>(constrained); }, threads);
+        auto opt = chainOf(yaml);
+        RunSettings rs;
+        rs.start = {0.1, 0.9};
+        rs.seed = 5;
+        rs.budget.maxEvaluations = 3000;
+        if (checkpoints) {
+            rs.checkpoint.everyEvaluations = 1;
+            rs.checkpoint.write = [checkpoints](const std::string& t) { checkpoints->push_back(t); };
+        }
+        if (resume) rs.resume = Config::loadString(*resume, "checkpoint");
+        return opt->minimize(pool, rs);
+    };
+    std::vector<std::string> checkpoints;
+    const OptimizationResult one = run(1, &checkpoints, nullptr);
+    EXPECT_EQ(chainOf(yaml)->name(), "chain");
+    EXPECT_NEAR(one.bestX[0], 0.6, 1e-5);
+    EXPECT_NEAR(one.bestX[1], 0.4, 1e-5);
+    EXPECT_GT(one.evaluations, 200);
+    const OptimizationResult three = run(3, nullptr, nullptr);
+    EXPECT_EQ(three.bestX, one.bestX);
+    ASSERT_GE(checkpoints.size(), 4u);
+    std::size_t inFirst = 0, inSecond = 0;
+    for (std::size_t k = 0; k < checkpoints.size(); ++k)
+        (checkpoints[k].find("stage: 0") != std::string::npos ? inFirst : inSecond) = k;
+    for (std::size_t k : {inFirst / 2, inFirst, (inFirst + inSecond) / 2}) {
+        const OptimizationResult resumed = run(2, nullptr, &checkpoints[k]);
+        EXPECT_EQ(resumed.bestX, one.bestX) << "from checkpoint " << k;
+        EXPECT_EQ(resumed.evaluations, one.evaluations);
+    }
+}
