@@ -24,6 +24,17 @@ void Constraint::bandValues(double e, double tolerance, std::vector<double>& out
     out.push_back(-e / tolerance - 1);
 }
 
+void Constraint::addBandOrEquality(const std::string& name, double tolerance,
+                                   std::vector<ConstraintComponent>& out) {
+    if (tolerance > 0) addBand(name, out);
+    else out.push_back({name, true});
+}
+
+void Constraint::bandOrEqualityValues(double e, double tolerance, std::vector<double>& out) {
+    if (tolerance > 0) bandValues(e, tolerance, out);
+    else out.push_back(e);
+}
+
 // Defined in optimize/constraints/*.cpp.
 void registerPeriodicityConstraint();
 void registerVerticalPeriodicityConstraint();

@@ -47,6 +47,9 @@ protected:
     // The band |e| <= tolerance as two normalized inequalities (names .upper, .lower).
     static void addBand(const std::string& name, std::vector<ConstraintComponent>& out);
     static void bandValues(double e, double tolerance, std::vector<double>& out);
+    // |e| <= tolerance as a band, or e = 0 (an equality) when the tolerance is 0.
+    static void addBandOrEquality(const std::string& name, double tolerance, std::vector<ConstraintComponent>& out);
+    static void bandOrEqualityValues(double e, double tolerance, std::vector<double>& out);
 
 private:
     double penaltyWeight_ = 10;

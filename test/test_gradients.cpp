@@ -64,6 +64,23 @@ private:
 std::unique_ptr<Optimizer> optimizerOf(const std::string& yaml) {
     return makeOptimizer(Config::loadString(yaml, "test.yaml"));
 }
+
+// The constrained problem from (0.1, 0.9) on `threads` threads, optionally
+// keeping every checkpoint (one per batch) or resuming from one.
+OptimizationResult runConstrained(Optimizer& opt, int threads, std::vector<std::string>* checkpoints,
+                                  const std::string* resume, std::uint64_t seed = 1) {
+    ThreadPoolEvaluator pool([] { return std::make_unique<FunctionCandidate>(constrained); }, threads);
+    RunSettings rs;
+    rs.start = {0.1, 0.9};
+    rs.seed = seed;
+    rs.budget.maxEvaluations = 3000;
+    if (checkpoints) {
+        rs.checkpoint.everyEvaluations = 1;
+        rs.checkpoint.write = [checkpoints](const std::string& t) { checkpoints->push_back(t); };
+    }
+    if (resume) rs.resume = Config::loadString(*resume, "checkpoint");
+    return opt.minimize(pool, rs);
+}
 }  // namespace
 
 // The forward difference's error is O(h) and the central one's O(h^2): at
@@ -171,17 +188,7 @@ TEST(NloptGradient, LbfgsMinimizesTheMerit) {
 TEST(NloptGradient, ThreadsAndResumeBitIdentical) {
     const std::string yaml = "type: nlopt\nalgorithm: LD_SLSQP\nftol_rel: 1e-12\nconstraint_tolerance: 1e-9\n";
     auto run = [&](int threads, std::vector<std::string>* checkpoints, const std::string* resume) {
-        ThreadPoolEvaluator pool([] { return std::make_unique<FunctionCandidate>(constrained); }, threads);
-        auto opt = optimizerOf(yaml);
-        RunSettings rs;
-        rs.start = {0.1, 0.9};
-        rs.budget.maxEvaluations = 2000;
-        if (checkpoints) {
-            rs.checkpoint.everyEvaluations = 1;
-            rs.checkpoint.write = [checkpoints](const std::string& t) { checkpoints->push_back(t); };
-        }
-        if (resume) rs.resume = Config::loadString(*resume, "checkpoint");
-        return opt->minimize(pool, rs);
+        return runConstrained(*optimizerOf(yaml), threads, checkpoints, resume);
     };
     std::vector<std::string> checkpoints;
     const OptimizationResult one = run(1, &checkpoints, nullptr);
@@ -210,18 +217,7 @@ TEST(Chain, CmaesThenSlsqpResumesInsideEitherStage) {
         return makeOptimizer(Config::loadString(text, "experiment.yaml")["optimizer"]);
     };
     auto run = [&](int threads, std::vector<std::string>* checkpoints, const std::string* resume) {
-        ThreadPoolEvaluator pool([] { return std::make_unique<FunctionCandidate>(constrained); }, threads);
-        auto opt = chainOf(yaml);
-        RunSettings rs;
-        rs.start = {0.1, 0.9};
-        rs.seed = 5;
-        rs.budget.maxEvaluations = 3000;
-        if (checkpoints) {
-            rs.checkpoint.everyEvaluations = 1;
-            rs.checkpoint.write = [checkpoints](const std::string& t) { checkpoints->push_back(t); };
-        }
-        if (resume) rs.resume = Config::loadString(*resume, "checkpoint");
-        return opt->minimize(pool, rs);
+        return runConstrained(*chainOf(yaml), threads, checkpoints, resume, 5);
     };
     std::vector<std::string> checkpoints;
     const OptimizationResult one = run(1, &checkpoints, nullptr);

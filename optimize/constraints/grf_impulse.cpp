@@ -15,15 +15,13 @@ public:
     std::string name() const override { return "grf_impulse"; }
     std::vector<ConstraintComponent> components() const override {
         std::vector<ConstraintComponent> out;
-        if (tolerance_ > 0) addBand(name(), out);
-        else out.push_back({name(), true});
+        addBandOrEquality(name(), tolerance_, out);
         return out;
     }
     void values(const CostContext& c, std::vector<double>& out) const override {
         const double B = c.measures.grfBrakingImpulse, P = c.measures.grfPropellingImpulse;
         const double e = B > 0 ? P / B - 1 : 1e3;
-        if (tolerance_ > 0) bandValues(e, tolerance_, out);
-        else out.push_back(e);
+        bandOrEqualityValues(e, tolerance_, out);
     }
 
 private:

@@ -25,11 +25,7 @@ public:
     std::vector<ConstraintComponent> components() const override {
         std::vector<ConstraintComponent> out;
         for (const auto& [kind, tol] : {std::pair{"angle", angleTol_}, std::pair{"velocity", velocityTol_}})
-            for (const char* s : kSegments) {
-                const std::string n = std::string("periodicity.") + s + "." + kind;
-                if (tol > 0) addBand(n, out);
-                else out.push_back({n, true});
-            }
+            for (const char* s : kSegments) addBandOrEquality(std::string("periodicity.") + s + "." + kind, tol, out);
         return out;
     }
     void values(const CostContext& c, std::vector<double>& out) const override {
@@ -37,12 +33,8 @@ public:
         if (p.angle_errors_deg.size() != kCount || p.velocity_errors_deg_s.size() != kCount)
             throw std::runtime_error("the Periodicity constraint expects the 9 segments of the 2D runner, found " +
                                      std::to_string(p.angle_errors_deg.size()));
-        auto add = [&](double e, double tol) {
-            if (tol > 0) bandValues(e, tol, out);
-            else out.push_back(e);
-        };
-        for (double e : p.angle_errors_deg) add(e, angleTol_);
-        for (double e : p.velocity_errors_deg_s) add(e, velocityTol_);
+        for (double e : p.angle_errors_deg) bandOrEqualityValues(e, angleTol_, out);
+        for (double e : p.velocity_errors_deg_s) bandOrEqualityValues(e, velocityTol_, out);
     }
 
 private:

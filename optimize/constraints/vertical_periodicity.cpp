@@ -13,14 +13,12 @@ public:
     std::string name() const override { return "vertical_periodicity"; }
     std::vector<ConstraintComponent> components() const override {
         std::vector<ConstraintComponent> out;
-        if (tolerance_ > 0) addBand(name(), out);
-        else out.push_back({name(), true});
+        addBandOrEquality(name(), tolerance_, out);
         return out;
     }
     void values(const CostContext& c, std::vector<double>& out) const override {
         const double e = c.measures.comVyChange;
-        if (tolerance_ > 0) bandValues(e, tolerance_, out);
-        else out.push_back(e);
+        bandOrEqualityValues(e, tolerance_, out);
     }
 
 private:
