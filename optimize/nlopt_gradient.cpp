@@ -135,8 +135,10 @@ struct NloptGradientOptimizer::Run {
 
 namespace {
 std::vector<double> flatten(const Point& p) {
-    std::vector<double> v{p.values.objective, static_cast<double>(p.values.status), p.values.evaluation.cost,
-                          p.values.evaluation.penalty};
+    const Evaluation& e = p.values.evaluation;
+    std::vector<double> v{p.values.objective, static_cast<double>(p.values.status), e.cost, e.penalty,
+                          static_cast<double>(e.parts.size())};
+    v.insert(v.end(), e.parts.begin(), e.parts.end());
     v.insert(v.end(), p.values.equalities.begin(), p.values.equalities.end());
     v.insert(v.end(), p.values.inequalities.begin(), p.values.inequalities.end());
     if (p.hasGradient) {
@@ -146,24 +148,38 @@ std::vector<double> flatten(const Point& p) {
     }
     return v;
 }
+// The constraint count of a recorded gradient batch (the first record is one).
+std::size_t constraintCountOf(const std::vector<double>& v, std::size_t n) {
+    if (v.size() < 5) throw std::runtime_error("NLopt resume: a recorded batch is too short");
+    const std::size_t parts = static_cast<std::size_t>(v[4]);
+    return (v.size() - 5 - parts - n) / (1 + n);
+}
 Point unflatten(const std::vector<double>& v, const std::vector<double>& x, bool gradient, std::size_t mEq,
                 std::size_t mIn) {
     const std::size_t n = x.size();
-    const std::size_t need = 4 + mEq + mIn + (gradient ? n * (1 + mEq + mIn) : 0);
+    if (v.size() < 5) throw std::runtime_error("NLopt resume: a recorded batch is too short");
+    const std::size_t parts = static_cast<std::size_t>(v[4]);
+    const std::size_t need = 5 + parts + mEq + mIn + (gradient ? n * (1 + mEq + mIn) : 0);
     if (v.size() != need) throw std::runtime_error("NLopt resume: a recorded batch has the wrong size");
     Point p;
     p.x = x;
     p.hasGradient = gradient;
+    Evaluation& e = p.values.evaluation;
     std::size_t k = 0;
     p.values.objective = v[k++];
     p.values.status = static_cast<int>(v[k++]);
-    p.values.evaluation.cost = v[k++];
-    p.values.evaluation.penalty = v[k++];
-    p.values.evaluation.status = p.values.status;
+    e.cost = v[k++];
+    e.penalty = v[k++];
+    e.status = p.values.status;
+    ++k;
+    e.parts.assign(v.begin() + k, v.begin() + k + parts);
+    k += parts;
     p.values.equalities.assign(v.begin() + k, v.begin() + k + mEq);
     k += mEq;
     p.values.inequalities.assign(v.begin() + k, v.begin() + k + mIn);
     k += mIn;
+    e.equalities = p.values.equalities;
+    e.inequalities = p.values.inequalities;
     if (gradient) {
         p.gradient.assign(v.begin() + k, v.begin() + k + n);
         k += n;
@@ -230,9 +246,8 @@ OptimizationResult NloptGradientOptimizer::minimize(BatchEvaluator& evaluator, c
                                          "recorded at batch " + std::to_string(r.answered + 1) +
                                          " (different NLopt build or options?)");
             if (r.answered == 0) {
-                const std::vector<double> v = doublesOfHex(r.recordValues[0]);
-                // The first record fixes the constraint counts: 4 + m + (1 + m) n values.
-                const std::size_t m = (v.size() - 4 - r.n) / (1 + r.n);
+                // The first record (a gradient) fixes the constraint counts.
+                const std::size_t m = constraintCountOf(doublesOfHex(r.recordValues[0]), r.n);
                 const Config counts = (*settings.resume)["state"];
                 r.mEq = static_cast<std::size_t>(counts.integer("equalities"));
                 if (r.mEq > m) counts["equalities"].fail("more equalities than recorded values");
@@ -392,6 +407,13 @@ OptimizationResult NloptGradientOptimizer::minimize(BatchEvaluator& evaluator, c
             detail = std::string("NLopt: ") + nlopt_result_to_string(static_cast<nlopt_result>(res));
         } catch (const nlopt::roundoff_limited&) {
             detail = "NLopt: ROUNDOFF_LIMITED (converged as far as round-off allows)";
+        } catch (const nlopt::forced_stop&) {
+            throw;
+        } catch (const std::runtime_error& e) {
+            // NLOPT_FAILURE: for LBFGS, a line search that cannot progress (at
+            // the optimum as far as the differences resolve it); the best point stands.
+            if (r.error || std::string(e.what()) != "nlopt failure") throw;
+            detail = "NLopt: FAILURE (no further progress along the search direction)";
         }
     } catch (const nlopt::forced_stop&) {
         if (r.error) std::rethrow_exception(r.error);
@@ -414,19 +436,12 @@ OptimizationResult NloptGradientOptimizer::minimize(BatchEvaluator& evaluator, c
     if (settings.checkpoint.write) settings.checkpoint.write(checkpointText());
     r.tracker.reportProgress(true);
     OptimizationResult result = r.tracker.result(reason, detail);
-    // Interrupted: --resume continues, nothing more is evaluated.
-    if (reason == StopReason::Interrupted || !r.haveMerit) return result;
-    // The chosen point's full evaluation (its parts), once more.
-    {
-        std::vector<std::vector<double>> xs{chosen.x};
-        std::vector<Evaluation> ev;
-        evaluator.evaluate(xs, ev);
-        r.tracker.record(xs, ev);
-        result.bestX = chosen.x;
-        result.bestEvaluation = ev.at(0);
-        result.bestCost = sanitizedCost(ev.at(0).cost);
-        result.evaluations = r.tracker.evaluations();
-    }
+    if (!r.haveMerit) return result;  // nothing was evaluated
+    // The chosen point and its evaluation (recorded with its parts, so the
+    // same after a resume).
+    result.bestX = chosen.x;
+    result.bestEvaluation = chosen.values.evaluation;
+    result.bestCost = sanitizedCost(chosen.values.evaluation.cost);
     result.infeasible = anyConstraints && !r.haveFeasible;
 
     // The convergence figures at the last gradient NLopt received (the cache

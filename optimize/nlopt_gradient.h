@@ -14,8 +14,8 @@
 // The result is the best point NLopt asked for (not a stencil point): the
 // lowest objective among the feasible ones (largest violation <=
 // 10 x constraint_tolerance), or, if none is, the one of lowest merit (the
-// cost with the penalty), reported as `infeasible`. It is evaluated once more
-// at the end for its full report (one evaluation beyond the budget at most).
+// cost with the penalty), reported as `infeasible`. Its evaluation (with its
+// parts) is recorded, so the result is the same after a resume.
 //
 // Checkpoint and resume: NLopt has no state to save, so every batch's
 // results (the values and, for gradients, the derivatives NLopt received)

@@ -169,6 +169,9 @@ std::vector<Case> cases() {
         {"NloptBobyqa", "type: nlopt\nalgorithm: LN_BOBYQA\nxtol_rel: 0\n", ellipsoid, 6, 400},
         {"NloptIsres", "type: nlopt\nalgorithm: GN_ISRES\npopulation: 30\n", rastrigin, 4, 900},
         {"NloptEsch", "type: nlopt\nalgorithm: GN_ESCH\n", rastrigin, 4, 900},
+        // Finite-difference gradients: batches of n + 1 (forward) or 2n + 1 (central).
+        {"NloptSlsqp", "type: nlopt\nalgorithm: LD_SLSQP\nftol_rel: 1e-12\n", ellipsoid, 6, 400},
+        {"NloptMmaCentral", "type: nlopt\nalgorithm: LD_MMA\nftol_rel: 1e-14\nfd_scheme: central\n", rosenbrock, 4, 900},
     };
 }
 
@@ -472,8 +475,9 @@ TEST_P(EachOptimizer, SameResultWithOneAndFourThreads) {
     }
     expectIdentical(results[0], results[1]);
     EXPECT_EQ(results[0].bestEvaluation.parts.size(), 1u);
-    // A different seed is a different run (the seed reaches the algorithm).
-    if (c.name != "NloptBobyqa") {
+    // A different seed is a different run (the seed reaches the algorithm);
+    // BOBYQA and the gradient-based ones draw no random numbers.
+    if (c.name != "NloptBobyqa" && c.name.rfind("NloptSlsqp", 0) != 0 && c.name.rfind("NloptMma", 0) != 0) {
         auto f = FunctionEvaluator::ofCost(c.f);
         const auto other = optimizerFrom(c.yaml)->minimize(f, settingsFor(startFor(c), c.budget, 99));
         EXPECT_FALSE(sameBits(other.bestX, results[0].bestX));
