@@ -15,3 +15,6 @@ int animateCommand(const std::vector<std::string>& args);
 
 // stride compare DIR|SUMMARY.yaml... [--csv]  (app/compare_runs.cpp)
 int compareCommand(const std::vector<std::string>& args);
+// stride gradient-check EXPERIMENT.yaml [--solution S] [--threads N] [--step H]
+// (app/gradient_check.cpp): finite-difference gradients at two steps and forward vs central.
+int gradientCheckCommand(const std::vector<std::string>& args);

@@ -50,6 +50,9 @@ const char* kUsage =
     "  stride animate RUN_DIR|SOLUTION.yaml -o FILE.gif|FILE.mp4 [--fps N]  stick figure of the\n"
     "                                       simulated full stride with the GRF at the centre of pressure\n"
     "  stride compare DIR|SUMMARY.yaml... [--csv]  one table of several runs' summaries\n"
+    "  stride gradient-check EXPERIMENT.yaml finite-difference gradients at steps H and 10 H\n"
+    "        [--solution S] [--threads N]   and forward vs central: median and worst relative\n"
+    "        [--step H]                     difference (default H 1e-6 in the unit box)\n"
     "  stride help                          this text\n"
     "\n"
     "Plugins (shared libraries with more force elements and objectives) are named\n"
@@ -108,13 +111,15 @@ int simulate(const std::vector<std::string>& args) {
         else if (a == "--full-stride") opt.fullStride = 1;
         else if (a == "--integrator") opt.integrator = optionValue(args, i);
         else if (a == "--accuracy") opt.accuracy = numberOption(args, i, false, 1e-14, 1);
+        else if (a == "--fixed-steps") opt.fixedSteps = static_cast<int>(numberOption(args, i, true, 0, 1e6));
         else if (!a.empty() && a[0] == '-') throw stride::InputError("", 0, a, "unknown option");
         else if (solutionFile.empty()) solutionFile = a;
         else throw stride::InputError("", 0, a, "unexpected argument");
     }
     if (solutionFile.empty() || outDir.empty()) {
         std::cerr << "usage: stride simulate SOLUTION.yaml -o DIR [--reference REF.csv] [--emg EMG.csv]\n"
-                     "                       [--full-stride] [--integrator NAME] [--accuracy A]\n";
+                     "                       [--full-stride] [--integrator NAME] [--accuracy A]\n"
+                     "                       [--fixed-steps N]  (0: adaptive steps)\n";
         return 2;
     }
     const stride::Solution solution = stride::Solution::loadFile(solutionFile);
@@ -196,6 +201,7 @@ int main(int argc, char** argv) {
         if (cmd == "simulate") return simulate({args.begin() + 1, args.end()});
         if (cmd == "optimize") return optimize({args.begin() + 1, args.end()});
         if (cmd == "bench") return benchCommand({args.begin() + 1, args.end()});
+        if (cmd == "gradient-check") return gradientCheckCommand({args.begin() + 1, args.end()});
         if (cmd == "stability") return stability({args.begin() + 1, args.end()});
         if (cmd == "compare") return compareCommand({args.begin() + 1, args.end()});
         if (cmd == "animate") return animateCommand({args.begin() + 1, args.end()});
