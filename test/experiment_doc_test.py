@@ -23,7 +23,8 @@ def loader_keys():
     keys = {}
     files = glob.glob(os.path.join(SOURCE, "optimize", "**", "*.cpp"), recursive=True)
     for path in sorted(files):
-        text = open(path).read()
+        with open(path) as f:
+            text = f.read()
         for m in re.finditer(r"allowOnly\(\s*(?:withCommonKeys\(\s*)?\{([^}]*)\}", text):
             for k in re.findall(r'"([^"]+)"', m.group(1)):
                 keys.setdefault(k, os.path.relpath(path, SOURCE))
@@ -41,7 +42,8 @@ class ExperimentDoc(unittest.TestCase):
         self.assertGreater(len(keys), 80)  # the collection itself works
         for k in ("sigma0", "bounds", "angle_tolerance_deg", "MinAct", "cmaes", "scale", "transform"):
             self.assertIn(k, keys)
-        doc = open(os.path.join(SOURCE, "docs", "experiment.md")).read()
+        with open(os.path.join(SOURCE, "docs", "experiment.md")) as f:
+            doc = f.read()
         missing = sorted("%s (%s)" % (k, where) for k, where in keys.items() if "`%s`" % k not in doc
                          and "`%s:" % k not in doc and "`%s: " % k not in doc)
         self.assertEqual(missing, [], "keys the loaders accept but docs/experiment.md does not document")

@@ -119,7 +119,11 @@ TEST(Constraints, BadOptionsAreInputErrorsAtTheirKey) {
 // the fixed steps or the Jacobian blend across the force-velocity kink makes
 // the fixed-step quotients disagree as much as the adaptive ones.
 TEST(FixedSteps, DifferenceQuotientsConverge) {
-    const Solution base = Solution::loadFile(kSolution);
+    // The step that starts loaded (the former default solution): its adaptive
+    // steps change size within the perturbed quantities' reach, as a general
+    // start's do. (On the periodic MinAct default a node perturbation happens
+    // not to move any step-size decision, and both kinds of quotient agree.)
+    const Solution base = Solution::loadFile(std::string(STRIDE_SOURCE_DIR) + "/test/data/running_loaded_start.yaml");
     auto outputs = [](const Simulated& s) {
         std::vector<double> o{s.run.measures.minAct, s.run.measures.speed};
         const auto& p = s.run.measures.periodicity.result;

@@ -36,7 +36,10 @@ def test_a_python_objective_in_a_short_optimization(tmp_path):
     sim = stride.simulate(run.best)
     act = sim.states["/forceset/VAS_r/activation"] if "/forceset/VAS_r/activation" in sim.states else None
     assert act is not None
-    assert h["vas"][-1] == pytest.approx(0.5 * np.mean(act), rel=1e-12)
+    # The term sees the optimizer's samples (linear between integrator steps);
+    # states.sto realizes each row at its Hermite-interpolated state
+    # (docs/simulation.md, "Outputs and states"): equal to that path's error.
+    assert h["vas"][-1] == pytest.approx(0.5 * np.mean(act), rel=1e-4)
     assert h["best_cost"][-1] == pytest.approx(h["vas"][-1] + h["min_act"][-1], rel=1e-12)
     assert run.summary["optimization"]["experiment"] == str(tmp_path / "experiment.yaml")
     # Same seed, same result on one thread.
@@ -94,7 +97,8 @@ def test_a_term_from_an_importable_module(tmp_path, monkeypatch):
     p.write_text(p.read_text().replace(f"file: {DATA / 'objective.py'}", "module: objective"))
     run = stride.optimize(p, tmp_path / "o", threads=2)
     # Called in this process, once for each completed step of the 9 evaluations
-    # (and once more at the start when a term scales by its initial value).
+    # (and once more at the start when a term scales by its initial value, and
+    # once for the convergence report's start cost in summary.yaml).
     ok = len(objective.calls) - before
-    assert 9 <= ok <= 10 and set(objective.calls[before:]) == {"ok"}
+    assert 9 <= ok <= 11 and set(objective.calls[before:]) == {"ok"}
     assert "vas" in run.history
