@@ -23,6 +23,8 @@
 
 #include "app/commands.h"
 #include "common/input_error.h"
+#include "common/option_parser.h"
+#include "simulate/setting_bounds.h"
 #include "simulate/compare.h"
 #include "simulate/run.h"
 
@@ -121,26 +123,27 @@ int benchCommand(const std::vector<std::string>& args) {
     int threadRuns = 150;
     int threadRounds = 9;
     stride::SimulateOptions fastOptions;  // empty and 0: the model file's
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        const std::string& a = args[i];
-        auto value = [&]() -> std::string {
-            if (i + 1 >= args.size()) throw stride::InputError("", 0, a, "option needs a value");
-            return args[++i];
-        };
-        if (a == "--json") json = true;
-        else if (a == "--repeat") repeat = std::max(1, std::stoi(value()));
-        else if (a == "--reference-accuracy") referenceAccuracy = std::stod(value());
-        else if (a == "--thread-runs") threadRuns = std::max(1, std::stoi(value()));
-        else if (a == "--thread-rounds") threadRounds = std::max(1, std::stoi(value()));
-        else if (a == "--integrator") fastOptions.integrator = value();
-        else if (a == "--accuracy") fastOptions.accuracy = std::stod(value());
-        else if (a == "--max-step") fastOptions.maxStep = std::stod(value());
-        else if (a == "--max-step-flight") fastOptions.maxStepFlight = std::stod(value());
-        else if (a == "--smooth-jacobian-steps") fastOptions.smoothJacobianSteps = std::stoi(value());
-        else if (!a.empty() && a[0] == '-') throw stride::InputError("", 0, a, "unknown option");
-        else if (solutionFile.empty()) solutionFile = a;
-        else throw stride::InputError("", 0, a, "unexpected argument");
-    }
+    stride::OptionParser p("bench",
+                           "Simulation speed as a ratio against the RK-Merson baseline (accuracy 1e-3), accuracy\n"
+                           "against a tight reference, and two threads against one (the median of rounds). The fast\n"
+                           "configuration is the model file's simulation: block, or the options below.");
+    p.positional("SOLUTION.yaml", "the solution (default models/runner2d_running.yaml)", &solutionFile, false);
+    p.flag("--json", "also print one JSON line of the results", &json);
+    p.integer("--repeat", "N", "timed runs of each configuration", 1, 10000, &repeat);
+    p.number("--reference-accuracy", "A", "accuracy of the reference run", stride::settingBound("accuracy"),
+             &referenceAccuracy);
+    p.integer("--thread-runs", "N", "simulations per worker in a thread round", 1, 100000, &threadRuns);
+    p.integer("--thread-rounds", "N", "rounds of the thread measurement", 1, 1000, &threadRounds);
+    p.text("--integrator", "NAME", "integrator of the fast configuration", &fastOptions.integrator);
+    p.number("--accuracy", "A", "accuracy of the fast configuration", stride::settingBound("accuracy"),
+             &fastOptions.accuracy);
+    p.number("--max-step", "S", "longest step of the fast configuration [s]", stride::settingBound("max_step"),
+             &fastOptions.maxStep);
+    p.number("--max-step-flight", "S", "longest step in flight (ros2, ros34pw2) [s]",
+             stride::settingBound("max_step_flight"), &fastOptions.maxStepFlight);
+    p.integer("--smooth-jacobian-steps", "N", "steps a smooth Jacobian serves (ros2, ros34pw2)", 1, 1000,
+              &fastOptions.smoothJacobianSteps);
+    if (!p.parse(args)) return 0;
     if (solutionFile.empty()) {
         solutionFile = "models/runner2d_running.yaml";
         if (!fileExists(solutionFile)) solutionFile = std::string(STRIDE_SOURCE_DIR) + "/" + solutionFile;

@@ -5,6 +5,9 @@ add_library(stride_common
   atomic_file.cpp
   reference_data.cpp
   plugins.cpp
+  bound.cpp
+  option_parser.cpp
+  run_directory.cpp
 )
 target_include_directories(stride_common PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(stride_common PUBLIC yaml-cpp PRIVATE ${CMAKE_DL_LIBS})

@@ -2,7 +2,11 @@
 
 #include "common/atomic_file.h"
 
+#include <sys/stat.h>
+
 #include <cmath>
+#include <map>
+#include <set>
 #include <sstream>
 
 namespace stride {
@@ -13,6 +17,76 @@ int markLine(const YAML::Node& n) {
     const YAML::Mark m = n.Mark();
     return m.line >= 0 ? m.line + 1 : 0;
 }
+
+bool isMarker(const std::string& line, const char* marker) {
+    return line.compare(0, 3, marker) == 0 &&
+           (line.size() == 3 || line[3] == ' ' || line[3] == '\t' || line[3] == '\r');
+}
+
+// A second YAML document ("---" after content or a second "---", or anything
+// but comments after "..."): yaml-cpp's Load reads the first and ignores the
+// rest. A document marker is only a marker at the start of a line, and YAML
+// allows none inside a scalar there, so the text tells.
+void rejectSecondDocument(const std::string& text, const std::string& name) {
+    bool content = false, started = false, ended = false;
+    int lineNo = 0;
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);) {
+        ++lineNo;
+        const auto first = line.find_first_not_of(" \t\r");
+        const bool blank = first == std::string::npos || line[first] == '#';
+        if (isMarker(line, "---")) {
+            if (content || started || ended)
+                throw InputError(name, lineNo, "", "a second YAML document ('---'): give one document per file");
+            started = true;
+            const auto rest = line.find_first_not_of(" \t\r", 3);
+            content = rest != std::string::npos && line[rest] != '#';
+        } else if (isMarker(line, "...")) {
+            ended = true;
+        } else if (!blank && line[0] != '%') {
+            if (ended)
+                throw InputError(name, lineNo, "", "text after the end of the YAML document ('...'): give one "
+                                                   "document per file");
+            content = true;
+        }
+    }
+}
+
+// Every map of the tree: a key given twice is an error (yaml-cpp keeps both
+// and lookups find the first, so `mass: 2.9` then `mass: -5` would silently
+// use 2.9). Aliases are followed, with a cap on the nodes visited so that
+// nested aliases cannot expand without bound.
+struct TreeCheck {
+    const std::string& name;
+    std::size_t visited = 0;
+    static constexpr std::size_t kMaxNodes = 4000000;
+    static constexpr int kMaxDepth = 500;
+
+    void visit(const YAML::Node& n, const std::string& path, int depth) {
+        if (++visited > kMaxNodes)
+            throw InputError(name, markLine(n), path, "the document expands (through aliases) to more than " +
+                                                          std::to_string(kMaxNodes) + " nodes");
+        if (depth > kMaxDepth)
+            throw InputError(name, markLine(n), path, "nested deeper than " + std::to_string(kMaxDepth) + " levels");
+        if (n.IsMap()) {
+            std::map<std::string, int> seen;
+            for (const auto& kv : n) {
+                const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : std::string();
+                const std::string childPath = path.empty() ? key : path + "." + key;
+                if (kv.first.IsScalar()) {
+                    const auto [it, fresh] = seen.emplace(key, markLine(kv.first));
+                    if (!fresh)
+                        throw InputError(name, markLine(kv.first), childPath,
+                                         "duplicate key (first given at line " + std::to_string(it->second) + ")");
+                }
+                visit(kv.second, childPath, depth + 1);
+            }
+        } else if (n.IsSequence()) {
+            std::size_t i = 0;
+            for (const auto& item : n) visit(item, path + "[" + std::to_string(i++) + "]", depth + 1);
+        }
+    }
+};
 }  // namespace
 
 Config::Config(YAML::Node node, std::shared_ptr<const std::string> file, std::string path)
@@ -21,12 +95,17 @@ Config::Config(YAML::Node node, std::shared_ptr<const std::string> file, std::st
 
 Config Config::loadString(const std::string& text, const std::string& name) {
     auto file = std::make_shared<const std::string>(name);
+    if (text.size() > kMaxFileBytes)
+        throw InputError(name, 0, "", "the text is " + std::to_string(text.size()) +
+                                          " bytes; input files are limited to 16 MiB");
+    rejectSecondDocument(text, name);
     try {
         YAML::Node root = YAML::Load(text);
         if (!root.IsMap()) {
             throw InputError(name, root.IsDefined() ? markLine(root) : 1, "",
                              "the document must be a map of keys");
         }
+        TreeCheck{name}.visit(root, "", 0);
         return Config(root, file, "");
     } catch (const YAML::Exception& e) {
         throw InputError(name, e.mark.line >= 0 ? e.mark.line + 1 : 0, "",
@@ -35,6 +114,12 @@ Config Config::loadString(const std::string& text, const std::string& name) {
 }
 
 Config Config::loadFile(const std::string& path) {
+    // Refused before reading: parsing a huge file would take gigabytes first.
+    struct stat st {};
+    if (::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode) &&
+        static_cast<std::size_t>(st.st_size) > kMaxFileBytes)
+        throw InputError(path, 0, "", "the file is " + std::to_string(st.st_size) +
+                                          " bytes; input files are limited to 16 MiB");
     // readWholeFile names the system's reason and refuses a directory (which
     // std::ifstream would "open" and read as an empty document).
     return loadString(readWholeFile(path), path);
@@ -46,17 +131,29 @@ std::string Config::childPath(const std::string& key) const {
     return path_.empty() ? key : path_ + "." + key;
 }
 
+Config Config::withDefaults(const Config& entry, const Config& defaults) {
+    Config c = entry;
+    c.defaults_ = std::make_shared<const Config>(defaults);
+    return c;
+}
+
 bool Config::has(const std::string& key) const {
     if (!node_.IsMap()) return false;
-    const YAML::Node c = node_[key];
-    return c.IsDefined() && !c.IsNull();
+    // Read through a const node: a non-const operator[] would add the key.
+    const YAML::Node& self = node_;
+    const YAML::Node c = self[key];
+    if (c.IsDefined() && !c.IsNull()) return true;
+    return defaults_ && defaults_->has(key);
 }
 
 Config Config::operator[](const std::string& key) const {
     if (!node_.IsMap()) fail("expected a map with key '" + key + "'");
-    const YAML::Node c = node_[key];
-    if (!c.IsDefined() || c.IsNull())
+    const YAML::Node& self = node_;
+    const YAML::Node c = self[key];
+    if (!c.IsDefined() || c.IsNull()) {
+        if (defaults_ && defaults_->has(key)) return (*defaults_)[key];
         throw InputError(*file_, line_, childPath(key), "missing key");
+    }
     return Config(c, file_, childPath(key));
 }
 
@@ -70,6 +167,7 @@ Config Config::at(std::size_t i) const {
 
 std::size_t Config::size() const {
     if (!node_.IsSequence() && !node_.IsMap()) fail("expected a list or a map");
+    if (defaults_ && node_.IsMap()) return keys().size();
     return node_.size();
 }
 
@@ -82,6 +180,11 @@ std::vector<std::string> Config::keys() const {
         } catch (const YAML::Exception&) {
             throw InputError(*file_, markLine(kv.first), path_, "a key must be a plain string");
         }
+    }
+    if (defaults_) {
+        const std::set<std::string> own(out.begin(), out.end());
+        for (const auto& k : defaults_->keys())
+            if (!own.count(k)) out.push_back(k);
     }
     return out;
 }
@@ -149,6 +252,13 @@ double Config::nonNegative(const std::string& key) const {
     return v;
 }
 
+double Config::within(const std::string& key, const Bound& b) const {
+    const Config c = (*this)[key];
+    const double v = c.asNumber();
+    if (!b.contains(v)) c.fail(b.violation(c.node_.Scalar()));
+    return v;
+}
+
 double Config::inRange(const std::string& key, double lo, double hi) const {
     const Config c = (*this)[key];
     const double v = c.asNumber();
@@ -191,6 +301,7 @@ void Config::allowOnly(const std::vector<std::string>& allowed) const {
                              "unknown key (allowed here: " + list + ")");
         }
     }
+    if (defaults_) defaults_->allowOnly(allowed);
 }
 
 void Config::fail(const std::string& what) const {

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "common/bound.h"
 #include "common/input_error.h"
 
 namespace stride {
@@ -19,10 +20,23 @@ public:
     Config() = default;
     Config(YAML::Node node, std::shared_ptr<const std::string> file, std::string path);
 
-    // Parse a file; a syntax error becomes an InputError with the line.
+    // Input files larger than this are refused before they are parsed (a
+    // parsed YAML tree takes about 100 times its text; the largest file the
+    // project writes, a checkpoint of a long run, is well below 1 MiB).
+    static constexpr std::size_t kMaxFileBytes = 16u << 20;  // 16 MiB
+
+    // Parse a file; a syntax error becomes an InputError with the line. One
+    // document only; a key given twice in a map is an error (naming both
+    // lines), as is a file over kMaxFileBytes.
     static Config loadFile(const std::string& path);
     // Parse text (tests, fuzzing); `name` stands in for the file name.
     static Config loadString(const std::string& text, const std::string& name);
+
+    // `entry` whose missing keys are looked up in `defaults` (e.g. a muscle
+    // and the model's muscle_defaults): has(), operator[], keys() and
+    // allowOnly() see both; a default's value keeps its own file, line and
+    // key path ("muscle_defaults.vmax"), and nothing is copied or merged.
+    static Config withDefaults(const Config& entry, const Config& defaults);
 
     const std::string& file() const { return *file_; }
     const std::string& path() const { return path_; }
@@ -53,6 +67,8 @@ public:
     double positive(const std::string& key) const;     // > 0
     double nonNegative(const std::string& key) const;  // >= 0
     double inRange(const std::string& key, double lo, double hi) const;
+    // A number inside `b`; the error says the interval and its reason.
+    double within(const std::string& key, const Bound& b) const;
     long integer(const std::string& key) const { return (*this)[key].asInt(); }
     long integer(const std::string& key, long fallback) const;
     std::string string(const std::string& key) const { return (*this)[key].asString(); }
@@ -80,6 +96,7 @@ private:
     std::shared_ptr<const std::string> file_ = std::make_shared<const std::string>("<input>");
     std::string path_;
     int line_ = 0;  // remembered because a missing child has no mark
+    std::shared_ptr<const Config> defaults_;  // withDefaults(): where missing keys are found
     std::string childPath(const std::string& key) const;
 };
 

@@ -8,7 +8,11 @@ std::string format(const std::string& file, int line, const std::string& key,
     std::string s = file.empty() ? std::string("<input>") : file;
     if (line > 0) s += ":" + std::to_string(line);
     s += ": ";
-    if (!key.empty()) s += "key '" + key + "': ";
+    if (!key.empty()) {
+        if (key[0] == '-') s += "option '" + key + "': ";  // a command-line option
+        else if (file == "command line") s += "'" + key + "': ";
+        else s += "key '" + key + "': ";
+    }
     return s + what;
 }
 }  // namespace

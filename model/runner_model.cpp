@@ -36,15 +36,6 @@ SimTK::Body::Rigid rigidBody(const SegmentSpec& s, const std::vector<double>& fa
         SimTK::MassProperties(s.mass, s.com, central.shiftFromMassCenter(-s.com, s.mass)));
 }
 
-// A copy of `entry` with every key of `defaults` it does not set itself.
-YAML::Node mergedWithDefaults(const YAML::Node& entry, const YAML::Node& defaults) {
-    YAML::Node merged(YAML::NodeType::Map);
-    if (defaults.IsDefined() && defaults.IsMap())
-        for (const auto& kv : defaults) merged[kv.first.Scalar()] = kv.second;
-    for (const auto& kv : entry) merged[kv.first.Scalar()] = kv.second;
-    return merged;
-}
-
 void runFactory(const Config& element, const std::string& kind, BuildContext& ctx) {
     if (!element.isMap()) element.fail("a " + kind + " entry must be a map");
     const std::string type = element.string("type");
@@ -216,8 +207,10 @@ std::unique_ptr<RunnerModel> RunnerModel::buildUnchecked(const Config& root) {
     // Muscles are optional (a torque-driven or purely passive model has none).
     if (root.has("muscle_defaults") && !root["muscle_defaults"].isMap())
         root["muscle_defaults"].fail("expected a map of muscle parameters");
-    const YAML::Node defaults =
-        root.has("muscle_defaults") ? root["muscle_defaults"].node() : YAML::Node();
+    // Each entry reads its missing keys from the defaults where they are
+    // (nothing merged: errors keep the default's own line and key path).
+    const Config defaults =
+        root.has("muscle_defaults") ? root["muscle_defaults"] : root.derived(YAML::Node(YAML::NodeType::Map), "muscle_defaults");
     if (root.has("muscles")) {
         const Config muscles = root["muscles"];
         if (!muscles.isSequence()) muscles.fail("expected a list of muscles");
@@ -228,8 +221,7 @@ std::unique_ptr<RunnerModel> RunnerModel::buildUnchecked(const Config& root) {
             const std::string name = entry.string("name");
             if (!muscleNames.insert(name).second)
                 entry["name"].fail("muscle '" + name + "' is defined twice");
-            runFactory(entry.derived(mergedWithDefaults(entry.node(), defaults), entry.path()),
-                       "muscle", ctx);
+            runFactory(Config::withDefaults(entry, defaults), "muscle", ctx);
         }
     }
 

@@ -26,6 +26,7 @@ add_library(stride_optimize
   cost_term.cpp
   design_variables.cpp
   experiment.cpp
+  problem_fingerprint.cpp
   model_changes.cpp
   runner_evaluator.cpp
   optimize_job.cpp

@@ -13,6 +13,7 @@
 #include "optimize/cost_term.h"
 #include "optimize/model_changes.h"
 #include "optimize/option_reading.h"
+#include "simulate/setting_bounds.h"
 
 namespace stride {
 
@@ -139,9 +140,12 @@ Experiment Experiment::loadFile(const std::string& path, const SweepVariant* var
         const Config s = c["simulation"];
         s.allowOnly({"integrator", "accuracy", "full_stride"});
         e.simulation.integrator = s.string("integrator", "");
-        if (s.has("accuracy")) e.simulation.accuracy = s.inRange("accuracy", 1e-14, 1);
+        if (!e.simulation.integrator.empty() && !isKnownIntegrator(e.simulation.integrator))
+            s["integrator"].fail("unknown integrator '" + e.simulation.integrator + "' (" + knownIntegratorsText() + ")");
+        if (s.has("accuracy")) e.simulation.accuracy = s.within("accuracy", settingBound("accuracy"));
         if (s.has("full_stride")) e.simulation.fullStride = s.boolean("full_stride") ? 1 : 0;
     }
+    settingsFor(*model, e.simulation);  // the (changed) model's simulation block, as simulate reads it
     e.optimizer = c["optimizer"];
     if (c.has("budget")) {
         const Config b = c["budget"];

@@ -11,11 +11,13 @@
 #include <thread>
 
 #include "common/atomic_file.h"
+#include "common/run_directory.h"
 #include "common/table.h"
 #include "optimize/checkpoint_io.h"
 #include "optimize/experiment.h"
 #include "optimize/option_reading.h"
 #include "optimize/optimizer_registry.h"
+#include "optimize/problem_fingerprint.h"
 #include "optimize/runner_evaluator.h"
 #include "optimize/mpi_launch.h"
 #ifdef STRIDE_HAVE_MPI
@@ -113,6 +115,7 @@ std::vector<JobPart> loadJobParts(const OptimizeJobOptions& o) {
         if (!o.variants.empty())
             throw InputError(o.experimentFile, 0, "--variants", "the experiment has no sweep");
         parts.push_back({Experiment::loadFile(o.experimentFile), o.outDir});
+        checkRunDirectory(o.outDir, o.force, o.resume);
         return parts;
     }
     // --variants picks some (a sweep shared between processes or sessions);
@@ -129,6 +132,7 @@ std::vector<JobPart> loadJobParts(const OptimizeJobOptions& o) {
             continue;
         parts.push_back({Experiment::loadFile(o.experimentFile, &v), o.outDir + "/" + v.name});
     }
+    for (const auto& p : parts) checkRunDirectory(p.outDir, o.force, o.resume);
     return parts;
 }
 
@@ -174,8 +178,9 @@ OptimizationOutcome runOptimization(JobPart& part, const OptimizeJobOptions& o,
     namespace fs = std::filesystem;
     Experiment& e = part.experiment;
     const std::string& outDir = part.outDir;
-    prepareOutputDirectory(outDir);
     auto optimizer = makeOptimizer(e.optimizer);
+    prepareOutputDirectory(outDir);
+    removeStaleTemporaries(outDir);  // of writes a kill interrupted
     if (!o.quiet)
         std::fprintf(stderr, "[optimize %s] %zu decision variables, %s, %zu candidates per batch\n", e.name.c_str(),
                      e.dimension(), optimizer->name().c_str(), optimizer->candidatesPerBatch(e.dimension()));
@@ -191,9 +196,20 @@ OptimizationOutcome runOptimization(JobPart& part, const OptimizeJobOptions& o,
     rs.budget = e.budget;
     if (o.maxEvaluations >= 0) rs.budget.maxEvaluations = o.maxEvaluations;
     if (o.maxSeconds > 0) rs.budget.maxSeconds = o.maxSeconds;
+    const std::size_t firstBatch = optimizer->firstBatchSize(e.dimension());
+    if (rs.budget.maxEvaluations > 0 && static_cast<std::size_t>(rs.budget.maxEvaluations) < firstBatch)
+        throw InputError(o.maxEvaluations >= 0 ? "command line" : e.file, 0,
+                         o.maxEvaluations >= 0 ? "--budget" : "budget.evaluations",
+                         "a budget of " + std::to_string(rs.budget.maxEvaluations) +
+                             " evaluations ends before the first batch of " + std::to_string(firstBatch) +
+                             " candidates of " + optimizer->name() + ": give at least that many");
     rs.start = e.variables.encode(e.start);
+    const ProblemFingerprint problem = problemFingerprint(e);
     if (o.resume && fs::exists(checkpointPath)) {
         rs.resume = Config::loadFile(checkpointPath);
+        if (!checkFingerprint(*rs.resume, problem, e.file))
+            std::fprintf(stderr, "warning: %s has no problem fingerprint (written by an older stride): resuming "
+                                 "without checking that the experiment is unchanged\n", checkpointPath.c_str());
         const Config run = (*rs.resume)["run"];
         Table old;
         if (fs::exists(historyPath)) old = readCsv(historyPath);
@@ -202,12 +218,15 @@ OptimizationOutcome runOptimization(JobPart& part, const OptimizeJobOptions& o,
         if (!o.quiet)
             std::fprintf(stderr, "resuming from %s at %ld evaluations\n", checkpointPath.c_str(),
                          run.integer("evaluations"));
+    } else if (o.resume) {
+        std::fprintf(stderr, "[optimize %s] --resume: no checkpoint in %s, starting fresh\n", e.name.c_str(),
+                     outDir.c_str());
     }
     rs.checkpoint.everyEvaluations = e.checkpointEveryEvaluations;
     rs.checkpoint.everySeconds = e.checkpointEverySeconds;
     rs.checkpoint.write = [&](const std::string& text) {
         writeCsv(history.table(), historyPath);
-        writeFileAtomically(checkpointPath, text);
+        writeFileAtomically(checkpointPath, text + fingerprintYaml(problem));
         checkpointEvaluations = history.evaluations();
     };
     rs.onProgress = [&](const Progress& p) {
@@ -291,7 +310,15 @@ int runJobPart(JobPart& part, const OptimizeJobOptions& o, const BatchEvaluatorM
     // Scales "initial": the term's magnitude at the start point (same on
     // resume, and kept by the bound rule's repeats: one problem, wider bounds).
     setInitialScales(e);
-    if (!e.boundRule.enabled) return runOptimization(part, o, makeEvaluator, threads, ranks).status;
+    // DIR/INCOMPLETE until the part's last file is written; a fresh run
+    // removes the previous run's files first (checked by loadJobParts).
+    RunDirectory dir(part.outDir, o.resume);
+    dir.begin();
+    if (!e.boundRule.enabled) {
+        const int status = runOptimization(part, o, makeEvaluator, threads, ranks).status;
+        if (status == 0) dir.finish();
+        return status;
+    }
 
     // The bound rule: attempt k in DIR/attempt_k, each from the optimum of
     // the one before; DIR gets the last attempt's best and a summary of all.
@@ -342,6 +369,7 @@ int runJobPart(JobPart& part, const OptimizeJobOptions& o, const BatchEvaluatorM
     prepareOutputDirectory(part.outDir);
     const std::string measures = writeBest(part.outDir, attempt.experiment, last.best, o.experimentFile, nullptr, nullptr);
     writeFileAtomically(part.outDir + "/summary.yaml", measures + last.optimizationBlock + record.str());
+    dir.finish();
     return 0;
 }
 

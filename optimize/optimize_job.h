@@ -21,6 +21,7 @@ struct OptimizeJobOptions {
     std::string outDir;
     int threads = 0;                 // per process; 0: all cores (one per rank under MPI)
     bool resume = false;
+    bool force = false;              // replace a previous run in outDir (else refused, unless resume)
     std::int64_t maxEvaluations = -1;  // -1: the experiment's budget
     double maxSeconds = -1;
     // MPI: seconds a rank may hold a candidate before the run fails as hung;

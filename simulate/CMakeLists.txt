@@ -1,6 +1,7 @@
 add_library(stride_simulate
   solution.cpp
   settings.cpp
+  setting_bounds.cpp
   step.cpp
   ros2_integrator.cpp
   w_method.cpp

@@ -8,6 +8,7 @@
 
 #include "common/atomic_file.h"
 #include "common/input_error.h"
+#include "common/run_directory.h"
 
 namespace stride {
 
@@ -52,29 +53,6 @@ SimulationRun simulateSolution(const Solution& solution, const SimulateOptions& 
     return run;
 }
 
-void prepareOutputDirectory(const std::string& dir) {
-    std::string partial;
-    for (std::size_t i = 0; i <= dir.size(); ++i) {
-        if (i == dir.size() || dir[i] == '/') {
-            if (!partial.empty() && ::mkdir(partial.c_str(), 0755) != 0 && errno != EEXIST)
-                throw FileWriteError(partial, std::string("cannot create directory: ") + std::strerror(errno));
-        }
-        if (i < dir.size()) partial += dir[i];
-    }
-    struct stat st {};
-    if (::stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))
-        throw FileWriteError(dir, "not a directory");
-    // Write a probe file the way every result file is written (temporary,
-    // fsync, rename) and remove it. access(W_OK) would not do: it says yes to
-    // root in a read-only folder and to anyone on a full file system. The
-    // probe is a few blocks, so a file system without room for them fails here.
-    const std::string probe = (dir.back() == '/' ? dir : dir + "/") + ".stride-write-check";
-    try {
-        writeFileAtomically(probe, std::string(16384, '\n'));
-    } catch (const FileWriteError& e) {
-        throw FileWriteError(dir, std::string("output directory is not writable (") + e.what() + ")");
-    }
-    ::unlink(probe.c_str());
-}
+void prepareOutputDirectory(const std::string& dir) { makeWritableDirectory(dir); }
 
 }  // namespace stride

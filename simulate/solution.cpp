@@ -8,6 +8,7 @@
 
 #include "common/atomic_file.h"
 #include "model/runner_model.h"
+#include "simulate/setting_bounds.h"
 
 namespace stride {
 
@@ -19,9 +20,9 @@ std::string resolvePath(const std::string& path, const std::string& relativeTo) 
 }
 
 namespace {
-std::map<std::string, double> readNamedNumbers(const Config& c) {
+std::map<std::string, double> readNamedNumbers(const Config& c, const Bound& b) {
     std::map<std::string, double> out;
-    for (const auto& k : c.keys()) out[k] = c.number(k);
+    for (const auto& k : c.keys()) out[k] = c.within(k, b);
     return out;
 }
 
@@ -43,20 +44,25 @@ Solution Solution::load(const Config& c) {
     if (std::filesystem::is_directory(s.modelPath, ec))
         c["model"].fail("'" + s.modelPath + "' is a directory, not a model file");
     if (!std::ifstream(s.modelPath)) c["model"].fail("cannot open the model file '" + s.modelPath + "'");
-    s.strideDuration = c.positive("stride_duration");
+    s.strideDuration = c.within("stride_duration", settingBound("stride_duration"));
     if (c.has("arm_swing")) {
         const Config a = c["arm_swing"];
         a.allowOnly({"amplitude_bw", "phase"});
-        s.armAmplitudeBW = a.nonNegative("amplitude_bw");
-        s.armPhase = a.number("phase");
+        s.armAmplitudeBW = a.within("amplitude_bw", settingBound("arm_swing.amplitude_bw"));
+        s.armPhase = a.within("phase", settingBound("arm_swing.phase"));
     }
-    if (c.has("mtp_stiffness")) s.mtpStiffness = c.nonNegative("mtp_stiffness");
+    if (c.has("mtp_stiffness")) s.mtpStiffness = c.within("mtp_stiffness", settingBound("mtp_stiffness"));
     const Config init = c["initial"];
     init.allowOnly({"angles_deg", "speeds_deg_per_s", "trunk_velocity"});
-    s.initialAnglesDeg = readNamedNumbers(init["angles_deg"]);
-    if (init.has("speeds_deg_per_s")) s.initialSpeedsDegPerS = readNamedNumbers(init["speeds_deg_per_s"]);
+    s.initialAnglesDeg = readNamedNumbers(init["angles_deg"], settingBound("initial.angles_deg"));
+    if (init.has("speeds_deg_per_s"))
+        s.initialSpeedsDegPerS = readNamedNumbers(init["speeds_deg_per_s"], settingBound("initial.speeds_deg_per_s"));
     if (init.has("trunk_velocity")) {
-        const auto v = init.numbers("trunk_velocity", 2);
+        const Config tv = init["trunk_velocity"];
+        const auto v = tv.asNumbers(2);
+        const char* const axes[] = {"trunk_velocity.x", "trunk_velocity.y"};
+        for (int i = 0; i < 2; ++i)
+            if (!settingBound(axes[i]).contains(v[i])) tv.at(i).fail(settingBound(axes[i]).violation(num(v[i])));
         s.initialVx = v[0];
         s.initialVy = v[1];
     }

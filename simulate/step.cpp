@@ -1,5 +1,7 @@
 #include "simulate/step.h"
 
+#include "simulate/setting_bounds.h"
+
 #include <time.h>
 
 #include "simulate/ros2_integrator.h"
@@ -19,6 +21,7 @@ const char* statusName(StepStatus s) {
         case StepStatus::NonFinite: return "non_finite";
         case StepStatus::StepLimit: return "step_limit";
         case StepStatus::InvalidInitialState: return "invalid_initial_state";
+        case StepStatus::NoGroundContact: return "no_ground_contact";
     }
     return "unknown";
 }
@@ -345,7 +348,21 @@ StepResult StepSimulator::simulate(const Solution& sol, Detail detail) const {
         r.targetTime = target;
         return r;
     }
-    return simulateFrom(s, target, detail);
+    StepResult r = simulateFrom(s, target, detail);
+    if (r.ok() && !model_.feet().empty()) {
+        // A step that never lands: no sample with a foot's vertical force at
+        // the contact threshold.
+        const double threshold = settings_.contactThresholdBW * model_.bodyWeight();
+        bool landed = false;
+        for (const Sample& sample : r.samples)
+            for (const auto& f : sample.footForce) landed = landed || f[1] >= threshold;
+        if (!landed) {
+            r.status = StepStatus::NoGroundContact;
+            r.reason = "no foot touched the ground during the step (vertical force below " +
+                       std::to_string(settings_.contactThresholdBW) + " BW throughout)";
+        }
+    }
+    return r;
 }
 
 StepResult StepSimulator::simulateFrom(const SimTK::State& initial, double duration,
@@ -361,7 +378,12 @@ StepResult StepSimulator::simulateFrom(const SimTK::State& initial, double durat
 
     const SimTK::MultibodySystem& sys = model_.system();
     const double t0 = s.getTime();
-    const int nSamples = std::max(2, static_cast<int>(std::ceil(duration / settings_.sampleInterval - 1e-9)) + 1);
+    const double wanted = std::ceil(duration / settings_.sampleInterval - 1e-9) + 1;
+    if (!(wanted <= kMaxSamplesPerRun))  // (also NaN) the bounds of the settings keep runs below it
+        throw std::runtime_error("a simulation of " + std::to_string(duration) + " s at sample_interval " +
+                                 std::to_string(settings_.sampleInterval) + " s would keep more than " +
+                                 std::to_string(static_cast<long>(kMaxSamplesPerRun)) + " samples");
+    const int nSamples = std::max(2, static_cast<int>(wanted));
     r.samples.reserve(nSamples);
 
     const Coordinate& rot = model_.coordinates()[0];

@@ -13,7 +13,10 @@
 
 namespace stride {
 
-enum class StepStatus { Ok, Fell, IntegratorFailed, NonFinite, StepLimit, InvalidInitialState };
+// NoGroundContact: the step ran to its end but no foot ever carried the
+// contact threshold (simulation.contact_threshold_bw): a step that never
+// lands is a failure, not a gait with a stride length.
+enum class StepStatus { Ok, Fell, IntegratorFailed, NonFinite, StepLimit, InvalidInitialState, NoGroundContact };
 const char* statusName(StepStatus s);  // "ok", "fell", "integrator_failed", ...
 
 // What is recorded at each sample of the output grid.

@@ -10,6 +10,8 @@
 #include <sstream>
 
 #include "common/atomic_file.h"
+#include "common/option_parser.h"
+#include "simulate/setting_bounds.h"
 #include "common/table.h"
 #include "simulate/run.h"
 #include "stability/floquet.h"
@@ -19,35 +21,12 @@
 
 namespace stride::stability {
 
-const char* kStabilityUsage =
-    "usage: stride stability SOLUTION.yaml -o DIR [--threads N] [--states all|mechanical]\n"
-    "                        [--perturb SIZE[,SIZE...]] [--perturb-variable NAME] [--steps N]\n"
-    "                        [--fd-step REL] [--accuracy A] [--integrator NAME] [--no-figures] [--quiet]\n";
-
 namespace {
 
 using Clock = std::chrono::steady_clock;
 constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 
 double seconds(Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); }
-
-double parseDouble(const std::string& option, const std::string& text) {
-    double v = 0;
-    if (!parseNumber(text, v) || !std::isfinite(v))
-        throw InputError("command line", 0, option, "expected a finite number, got '" + text + "'");
-    return v;
-}
-
-long parseInteger(const std::string& option, const std::string& text, long lo, long hi) {
-    char* end = nullptr;
-    errno = 0;
-    const long v = std::strtol(text.c_str(), &end, 10);
-    if (text.empty() || *end != '\0' || errno != 0 || v < lo || v > hi)
-        throw InputError("command line", 0, option,
-                         "expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got '" +
-                             text + "'");
-    return v;
-}
 
 std::string quoted(const std::string& s) {
     std::string out = "\"";
@@ -132,45 +111,38 @@ void writeFigures(const std::string& dir, bool quiet, std::string& status) {
 
 }  // namespace
 
-StabilityOptions parseStabilityArguments(const std::vector<std::string>& args) {
-    StabilityOptions o;
-    auto value = [&](std::size_t& i) -> std::string {
-        if (i + 1 >= args.size()) throw InputError("command line", 0, args[i], "option needs a value");
-        return args[++i];
-    };
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        const std::string& a = args[i];
-        if (a == "-o" || a == "--output") o.outDir = value(i);
-        else if (a == "--threads") o.threads = static_cast<int>(parseInteger(a, value(i), 0, 256));
-        else if (a == "--steps") o.steps = static_cast<int>(parseInteger(a, value(i), 0, 1000));
-        else if (a == "--perturb-variable") o.perturbVariable = value(i);
-        else if (a == "--perturb") {
-            const std::string list = value(i);
-            o.perturbations.clear();
-            std::stringstream ss(list);
-            std::string item;
-            while (std::getline(ss, item, ',')) o.perturbations.push_back(parseDouble(a, item));
-            if (o.perturbations.empty() || list.back() == ',')
-                throw InputError("command line", 0, a, "expected SIZE[,SIZE...], got '" + list + "'");
-        } else if (a == "--states") {
-            const std::string s = value(i);
-            if (s == "all") o.states = SectionStates::All;
-            else if (s == "mechanical") o.states = SectionStates::Mechanical;
-            else throw InputError("command line", 0, a, "expected 'all' or 'mechanical', got '" + s + "'");
-        } else if (a == "--fd-step") {
-            o.fdStep = parseDouble(a, value(i));
-            if (!(o.fdStep > 0 && o.fdStep <= 0.1)) throw InputError("command line", 0, a, "must be in (0, 0.1]");
-        } else if (a == "--accuracy") {
-            o.accuracy = parseDouble(a, value(i));
-            if (!(o.accuracy >= 1e-14 && o.accuracy <= 1)) throw InputError("command line", 0, a, "must be in [1e-14, 1]");
-        } else if (a == "--integrator") o.integrator = value(i);
-        else if (a == "--no-figures") o.figures = false;
-        else if (a == "--quiet") o.quiet = true;
-        else if (!a.empty() && a[0] == '-') throw InputError("command line", 0, a, "unknown option");
-        else if (o.solutionFile.empty()) o.solutionFile = a;
-        else throw InputError("command line", 0, a, "unexpected argument");
-    }
-    return o;
+bool parseStabilityArguments(const std::vector<std::string>& args, StabilityOptions& o) {
+    OptionParser p("stability",
+                   "Floquet multipliers of the step-to-step map at heel-strike, and the CoM-height return map\n"
+                   "from perturbed starts (docs/stability.md). Writes DIR/{summary.yaml, multipliers.csv,\n"
+                   "jacobian.csv, return_map.csv, com_height.csv} and figures.");
+    std::string states = "all";
+    p.positional("SOLUTION.yaml", "the solution whose heel-strike state is analysed", &o.solutionFile);
+    p.text("-o", "DIR", "output directory (refused if it holds a run, unless --force)", &o.outDir, true);
+    p.alias("--output", "-o");
+    p.integer("--threads", "N", "worker threads (0: one per core)", 0, kMaxThreads, &o.threads);
+    p.text("--states", "all|mechanical", "section variables: every state, or the mechanical ones", &states);
+    p.numbers("--perturb", "SIZE[,SIZE...]", "perturbation sizes, in the perturbed variable's unit",
+              Bound{-1e3, 1e3, false, false, "a perturbation of a state"}, &o.perturbations);
+    p.text("--perturb-variable", "NAME", "the section variable perturbed (default u.trunk_y)", &o.perturbVariable);
+    p.integer("--steps", "N", "steps per perturbed run (0: none)", 0, 1000, &o.steps);
+    p.number("--fd-step", "REL", "finite-difference step, in units of each variable's scale", settingBound("fd_step"),
+             &o.fdStep);
+    p.number("--accuracy", "A", "integrator accuracy (default 1e-5)", settingBound("accuracy"), &o.accuracy);
+    p.text("--integrator", "NAME", "integrator (default rk_merson)", &o.integrator);
+    bool noFigures = false;
+    p.flag("--no-figures", "do not run the plot script", &noFigures);
+    p.flag("--quiet", "print nothing but errors", &o.quiet);
+    p.flag("--force", "replace the run in DIR", &o.force);
+    if (!p.parse(args)) return false;
+    o.figures = !noFigures;
+    if (states == "all") o.states = SectionStates::All;
+    else if (states == "mechanical") o.states = SectionStates::Mechanical;
+    else throw InputError("command line", 0, "--states", "expected 'all' or 'mechanical', got '" + states + "'");
+    if (!isKnownIntegrator(o.integrator))
+        throw InputError("command line", 0, "--integrator",
+                         "unknown integrator '" + o.integrator + "' (" + knownIntegratorsText() + ")");
+    return true;
 }
 
 int runStability(const StabilityOptions& opt) {

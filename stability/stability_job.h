@@ -25,13 +25,12 @@ struct StabilityOptions {
     int steps = 5;                            // steps per perturbed run (0: none)
     bool figures = true;
     bool quiet = false;
+    bool force = false;                       // replace an existing run in outDir
 };
 
-// Parse the command's arguments (after "stability"). Bad or missing values
-// throw InputError naming the option; an empty solution or output yields a
-// usage error the caller reports.
-StabilityOptions parseStabilityArguments(const std::vector<std::string>& args);
-extern const char* kStabilityUsage;
+// Parse the command's arguments (after "stability") into `o`. Bad or missing
+// values throw InputError naming the option. false: --help was printed.
+bool parseStabilityArguments(const std::vector<std::string>& args, StabilityOptions& o);
 
 // Runs the analysis and writes DIR/{summary.yaml, multipliers.csv,
 // jacobian.csv, return_map.csv, com_height.csv, plot_stability.py,
