@@ -59,7 +59,7 @@ int simulate(const std::vector<std::string>& args) {
     if (fullStride) opt.fullStride = 1;
     stride::checkRunDirectory(outDir, force, false);
     const stride::Solution solution = stride::Solution::loadFile(solutionFile);
-    stride::RunDirectory dir(outDir, false);
+    stride::RunDirectory dir(outDir, stride::kSimulationFiles, false);
     dir.begin();
     stride::SimulationRun run = stride::simulateSolution(solution, opt);
     stride::writeSimulationFiles(outDir, *run.model, *run.simulator, run.step, run.stride, run.measures,

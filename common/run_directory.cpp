@@ -19,12 +19,6 @@ const char* const kIncompleteMarker = "INCOMPLETE";
 
 namespace {
 
-// What a run of stride writes into its directory (simulate, optimize, stability).
-const char* const kRunFiles[] = {"states.sto",      "outputs.sto",    "stride.csv",     "summary.yaml",
-                                 "best.yaml",       "history.csv",    "checkpoint",     "model.yaml",
-                                 "jacobian.csv",    "multipliers.csv", "return_map.csv", "com_height.csv",
-                                 "plot_stability.py", "return_map.png", "com_height.png"};
-
 bool isStaleTemporary(const std::string& name) {
     return name.size() > 1 && name[0] == '.' &&
            (name.find(".tmp.") != std::string::npos || name.rfind(".stride-write-check", 0) == 0);
@@ -98,7 +92,10 @@ void removeStaleTemporaries(const std::string& dir) {
     }
 }
 
-RunDirectory::RunDirectory(std::string dir, bool resume) : dir_(std::move(dir)), resume_(resume) {}
+const std::vector<std::string> kSimulationFiles = {"states.sto", "outputs.sto", "stride.csv", "summary.yaml"};
+
+RunDirectory::RunDirectory(std::string dir, std::vector<std::string> runFiles, bool resume)
+    : dir_(std::move(dir)), runFiles_(std::move(runFiles)), resume_(resume) {}
 
 void RunDirectory::begin() {
     uncaught_ = std::uncaught_exceptions();
@@ -110,13 +107,14 @@ void RunDirectory::begin() {
                         "This run has not finished (it is running, failed or was stopped); its files are not one "
                         "whole run.\nstride optimize --resume continues an optimization; --force replaces the run.\n");
     if (resume_) return;
-    for (const char* f : kRunFiles) {
-        const fs::path p = fs::path(dir_) / f;
-        if (fs::exists(p, ec)) removeOrFail(p);
-    }
-    for (const auto& entry : fs::directory_iterator(dir_, ec)) {
-        const std::string name = entry.path().filename().string();
-        if (entry.is_directory(ec) && name.rfind("attempt_", 0) == 0) removeOrFail(entry.path());
+    for (const auto& f : runFiles_) {
+        if (!f.empty() && f.back() == '*') {  // a prefix: folders such as attempt_0, attempt_1
+            const std::string prefix = f.substr(0, f.size() - 1);
+            for (const auto& entry : fs::directory_iterator(dir_, ec))
+                if (entry.path().filename().string().rfind(prefix, 0) == 0) removeOrFail(entry.path());
+        } else if (fs::exists(fs::path(dir_) / f, ec)) {
+            removeOrFail(fs::path(dir_) / f);
+        }
     }
 }
 

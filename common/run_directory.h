@@ -6,8 +6,8 @@
 //   RunDirectory run(dir, opts); run.begin();  creates DIR (and parents),
 //       checks that it is writable (a probe file), removes stale temporaries
 //       of killed writes (".NAME.tmp.*"), writes DIR/INCOMPLETE and, unless
-//       resuming, removes the previous run's files (the known result files
-//       and attempt_* folders; nothing else is touched);
+//       resuming, removes the previous run's files: those the command writes
+//       (`runFiles`; "attempt_*" names folders by prefix), nothing else;
 //   run.finish();  removes INCOMPLETE once every file is written.
 //
 // If an exception ends the command after begin() before any file was
@@ -17,6 +17,7 @@
 // compare`) sees that the run is not whole.
 #pragma once
 #include <string>
+#include <vector>
 
 namespace stride {
 
@@ -38,9 +39,12 @@ bool makeWritableDirectory(const std::string& dir);
 // common/atomic_file.h) from `dir`; nothing else.
 void removeStaleTemporaries(const std::string& dir);
 
+// The files of one simulation (simulate/output_files.h).
+extern const std::vector<std::string> kSimulationFiles;
+
 class RunDirectory {
 public:
-    RunDirectory(std::string dir, bool resume);
+    RunDirectory(std::string dir, std::vector<std::string> runFiles, bool resume);
     ~RunDirectory();
     RunDirectory(const RunDirectory&) = delete;
     RunDirectory& operator=(const RunDirectory&) = delete;
@@ -51,6 +55,7 @@ public:
 
 private:
     std::string dir_;
+    std::vector<std::string> runFiles_;
     bool resume_;
     bool created_ = false;
     bool begun_ = false;

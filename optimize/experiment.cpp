@@ -61,7 +61,17 @@ Experiment Experiment::loadFile(const std::string& path, const SweepVariant* var
         e.model = e.model.derived(applyModelChanges(e.model, variant->modelChanges), "");
         e.modelChanged = true;
     }
-    auto model = RunnerModel::build(e.model);  // checks the (changed) model now
+    // Checks the (changed) model now. A changed value has no line in the
+    // model file: the error names the change that made it, in this file.
+    std::unique_ptr<RunnerModel> model;
+    try {
+        model = RunnerModel::build(e.model);
+    } catch (const InputError& err) {
+        if (!e.modelChanged || err.file() != e.modelPath) throw;
+        const Config where = variant ? variant->modelChanges : c["model_changes"];
+        throw InputError(where.file(), where.line(), where.path(),
+                         "the model after these changes is invalid: " + err.key() + ": " + err.reason());
+    }
     if (c.has("start_excitations")) {
         const double u = c.inRange("start_excitations", 0, 1);
         for (const auto& g : model->channelNames()) e.start.excitations[g].assign(ControlValues::kNodes, u);

@@ -312,7 +312,9 @@ int runJobPart(JobPart& part, const OptimizeJobOptions& o, const BatchEvaluatorM
     setInitialScales(e);
     // DIR/INCOMPLETE until the part's last file is written; a fresh run
     // removes the previous run's files first (checked by loadJobParts).
-    RunDirectory dir(part.outDir, o.resume);
+    std::vector<std::string> files = kSimulationFiles;
+    files.insert(files.end(), {"best.yaml", "history.csv", "checkpoint", "model.yaml", "attempt_*"});
+    RunDirectory dir(part.outDir, files, o.resume);
     dir.begin();
     if (!e.boundRule.enabled) {
         const int status = runOptimization(part, o, makeEvaluator, threads, ranks).status;

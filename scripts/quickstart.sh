@@ -7,9 +7,9 @@ cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 bash scripts/build.sh
 build/app/stride model check models/runner2d.yaml
-build/app/stride optimize studies/quickstart.yaml -o out/quickstart --threads "$(nproc)"
+build/app/stride optimize studies/quickstart.yaml -o out/quickstart --force --threads "$(nproc)"
 # The start (the shipped tracking solution) next to the optimized run.
-build/app/stride simulate studies/study1/results/tracking_lowact/best.yaml -o out/quickstart/start \
+build/app/stride simulate studies/study1/results/tracking_lowact/best.yaml -o out/quickstart/start --force \
   --reference data/reference/running_3.5ms_4subjects_mean_sd.csv
 /usr/bin/python3 studies/plot_study.py --reference data/reference/running_3.5ms_4subjects_mean_sd.csv \
   --out out/quickstart/figures tracking=out/quickstart/start minact=out/quickstart

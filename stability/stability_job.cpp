@@ -11,6 +11,7 @@
 
 #include "common/atomic_file.h"
 #include "common/option_parser.h"
+#include "common/run_directory.h"
 #include "simulate/setting_bounds.h"
 #include "common/table.h"
 #include "simulate/run.h"
@@ -148,6 +149,7 @@ bool parseStabilityArguments(const std::vector<std::string>& args, StabilityOpti
 int runStability(const StabilityOptions& opt) {
     const auto start = Clock::now();
     // Everything the user gave is checked before the first simulation.
+    checkRunDirectory(opt.outDir, opt.force, false);
     const Solution solution = Solution::loadFile(opt.solutionFile);
     const int threads = resolvedThreads(opt.threads);
     std::vector<Worker> workers(threads);
@@ -174,7 +176,11 @@ int runStability(const StabilityOptions& opt) {
     }
     if (!model.foot("r") || !model.foot("l"))
         throw InputError(solution.modelPath, 0, "forces", "the stability analysis needs a foot contact on each side");
-    prepareOutputDirectory(opt.outDir);
+    RunDirectory runDir(opt.outDir,
+                        {"summary.yaml", "multipliers.csv", "jacobian.csv", "return_map.csv", "com_height.csv",
+                         "plot_stability.py", "return_map.png", "com_height.png"},
+                        false);  // DIR/INCOMPLETE until summary.yaml is written
+    runDir.begin();
 
     // The nominal step from the solution's heel-strike state.
     SimTK::State initial;
@@ -384,6 +390,7 @@ int runStability(const StabilityOptions& opt) {
     y << "wall_time_s: {total: " << num(totalSeconds) << ", linearization: " << num(linSeconds)
       << ", perturbed_runs: " << num(runSeconds) << "}\n";
     writeFileAtomically(dir + "/summary.yaml", y.str());
+    runDir.finish();
 
     if (!opt.quiet) {
         std::printf("%s: max |multiplier| %.4f%s\n", floquet.stable() ? "stable" : "unstable", floquet.maxModulus,

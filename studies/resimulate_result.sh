@@ -13,7 +13,7 @@ shift 2
 for dir in "$@"; do
     old=$(mktemp)
     cp "$dir/summary.yaml" "$old"
-    "$stride" simulate "$dir/best.yaml" -o "$dir" --reference "$reference" > /dev/null
+    "$stride" simulate "$dir/best.yaml" -o "$dir" --force --reference "$reference" > /dev/null
     sed -n '/^optimization:/,$p' "$old" >> "$dir/summary.yaml"
     rm -f "$old"
     echo "re-simulated $dir"

@@ -52,6 +52,7 @@ stride_test(test_stability_runner SOURCES test_stability_runner.cpp LIBS stride_
 # --- app (command-line) ---
 stride_test(test_cli SOURCES test_cli.cpp)
 target_compile_definitions(test_cli PRIVATE STRIDE_EXE="$<TARGET_FILE:stride>")
+target_include_directories(test_cli PRIVATE ${PROJECT_SOURCE_DIR})
 add_dependencies(test_cli stride)
 
 # --- plugins and the installed package (docs/extending.md) ---
@@ -100,3 +101,11 @@ if(MPI_CXX_FOUND)
                                               STRIDE_MPIEXEC="${MPIEXEC_EXECUTABLE}")
   add_dependencies(test_mpi stride)
 endif()
+
+# --- the exit-code promise (issue 30): one test per class of defect ---
+stride_test(test_option_parser SOURCES test_option_parser.cpp test_yaml_input.cpp test_run_directory.cpp
+  LIBS stride_common)
+stride_test(test_exit_codes SOURCES test_exit_codes.cpp)
+target_compile_definitions(test_exit_codes PRIVATE STRIDE_EXE="$<TARGET_FILE:stride>")
+target_include_directories(test_exit_codes PRIVATE ${PROJECT_SOURCE_DIR})
+add_dependencies(test_exit_codes stride)

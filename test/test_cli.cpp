@@ -16,78 +16,27 @@
 #include <string>
 #include <vector>
 
+#include "test/cli_support.h"
+
 namespace fs = std::filesystem;
+using stride::testing::CliResult;
+using stride::testing::lineOf;
+using stride::testing::readText;
+using stride::testing::replaced;
+using stride::testing::writeText;
 
 namespace {
 
 const std::string kSource = STRIDE_SOURCE_DIR;
-const std::string kExe = STRIDE_EXE;
 
-std::string readText(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
-
-void writeText(const std::string& path, const std::string& text) {
-    std::ofstream out(path, std::ios::binary);
-    out << text;
-}
-
-// 1-based line of the first occurrence of `needle` (the test fails if absent).
-int lineOf(const std::string& text, const std::string& needle) {
-    const auto pos = text.find(needle);
-    if (pos == std::string::npos) throw std::logic_error("text has no '" + needle + "'");
-    int line = 1;
-    for (std::size_t i = 0; i < pos; ++i) line += text[i] == '\n';
-    return line;
-}
-
-std::string replaced(std::string text, const std::string& from, const std::string& to) {
-    const auto pos = text.find(from);
-    if (pos == std::string::npos) throw std::logic_error("text has no '" + from + "'");
-    return text.replace(pos, from.size(), to);
-}
-
-struct CliResult {
-    int status = -1;
-    std::string out, err;
-};
-
-class Cli : public ::testing::Test {
+class Cli : public stride::testing::CliTest {
 protected:
-    void SetUp() override {
-        std::string tmpl = (fs::temp_directory_path() / "stride_test_cli_XXXXXX").string();
-        ASSERT_NE(::mkdtemp(tmpl.data()), nullptr);
-        dir_ = tmpl;
-    }
-    void TearDown() override { fs::remove_all(dir_); }
-
-    // Runs `stride ARGS` in the source folder; stdout and stderr captured.
-    CliResult stride(const std::string& args) const {
-        const std::string out = dir_ + "/stdout.txt", err = dir_ + "/stderr.txt";
-        const std::string cmd = "cd '" + kSource + "' && '" + kExe + "' " + args + " >'" + out + "' 2>'" + err + "'";
-        const int raw = std::system(cmd.c_str());
-        CliResult r;
-        r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-        r.out = readText(out);
-        r.err = readText(err);
-        return r;
-    }
-
     // The shipped test solution with its model given by absolute path, so a
     // copy works from the temporary folder.
     std::string solutionText() const {
         return replaced(readText(kSource + "/test/data/run_solution.yaml"), "model: ../../models/runner2d.yaml",
                         "model: " + kSource + "/models/runner2d.yaml");
     }
-    std::string write(const std::string& name, const std::string& text) const {
-        const std::string path = dir_ + "/" + name;
-        writeText(path, text);
-        return path;
-    }
-
     // A bad input: exit status 2, a message with "FILE:LINE:" (one of `lines`)
     // and "key 'KEY'", and no output files (nothing was simulated).
     void expectBadInput(const CliResult& r, const std::string& file, std::vector<int> lines, const std::string& key,
@@ -102,8 +51,6 @@ protected:
         EXPECT_FALSE(fs::exists(dir_ + "/out/states.sto"));
         EXPECT_FALSE(fs::exists(dir_ + "/out/best.yaml"));
     }
-
-    std::string dir_;
 };
 
 }  // namespace
@@ -265,14 +212,14 @@ TEST_F(Cli, StabilityUsageAndOptionErrorsExitWithStatus2BeforeAnySimulation) {
         {"--states muscles", "--states"},
         {"--fd-step 0", "--fd-step"},
         {"--accuracy 2", "--accuracy"},
-        {"--integrator rk_nope", "integrator"},
+        {"--integrator rk_nope", "--integrator"},
         {"--perturb-variable q.trunk_x", "--perturb-variable"},  // not a section variable (excluded)
         {"--bogus", "--bogus"},
     };
     for (const auto& c : cases) {
         const CliResult r = stride("stability test/data/run_solution.yaml -o " + out + " " + c.options);
         EXPECT_EQ(r.status, 2) << c.options << ": " << r.err;
-        EXPECT_NE(r.err.find("key '" + c.key + "'"), std::string::npos) << c.options << ": " << r.err;
+        EXPECT_NE(r.err.find("'" + c.key + "'"), std::string::npos) << c.options << ": " << r.err;
         EXPECT_FALSE(fs::exists(out + "/summary.yaml")) << c.options;
     }
 }
@@ -294,11 +241,11 @@ TEST_F(Cli, NumericOptionsMustBeNumbersInRange) {
         const CliResult r = stride(run + bad);
         EXPECT_EQ(r.status, 2) << bad << ": " << r.err;
         const std::string option = bad.substr(0, bad.find(' '));
-        EXPECT_NE(r.err.find("key '" + option + "'"), std::string::npos) << bad << ": " << r.err;
+        EXPECT_NE(r.err.find("option '" + option + "'"), std::string::npos) << bad << ": " << r.err;
     }
     const CliResult r = stride("simulate test/data/run_solution.yaml -o " + dir_ + "/out --accuracy fast");
     EXPECT_EQ(r.status, 2) << r.err;
-    EXPECT_NE(r.err.find("key '--accuracy'"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("option '--accuracy'"), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(dir_ + "/out/best.yaml"));
 }
 
@@ -310,8 +257,8 @@ namespace {
 const std::string kLongJob = "optimize test/data/tiny_experiment.yaml --budget 1000000 --seconds 1000000 --threads 1";
 }  // namespace
 
-// An output directory that cannot be created or written is an exit-2 error
-// naming it, given before any evaluation. (CI runs as root, whom permission
+// An output directory that cannot be created or written is a failed write
+// (exit 1) naming it, given before any evaluation. (CI runs as root, whom permission
 // bits do not stop: these paths fail for root too.)
 TEST_F(Cli, UnwritableOutputDirectoryIsReportedBeforeAnyWork) {
     const std::string file = write("a_file", "not a directory\n");
@@ -319,13 +266,13 @@ TEST_F(Cli, UnwritableOutputDirectoryIsReportedBeforeAnyWork) {
         const auto t0 = std::chrono::steady_clock::now();
         const CliResult r = stride(kLongJob + " -o " + out);
         const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        EXPECT_EQ(r.status, 2) << out << ": " << r.err;
-        EXPECT_NE(r.err.find("error: cannot write '"), std::string::npos) << r.err;
+        EXPECT_EQ(r.status, 1) << out << ": " << r.err;
+        EXPECT_NE(r.err.find("stride: cannot write '"), std::string::npos) << r.err;
         EXPECT_NE(r.err.find(out.substr(0, out.rfind('/'))), std::string::npos) << r.err;
         EXPECT_LT(seconds, 30.0) << out;
     }
     const CliResult sim = stride("simulate test/data/run_solution.yaml -o /proc/stride_out");
-    EXPECT_EQ(sim.status, 2) << sim.err;
+    EXPECT_EQ(sim.status, 1) << sim.err;
     EXPECT_NE(sim.err.find("/proc/stride_out"), std::string::npos) << sim.err;
 }
 
@@ -347,10 +294,10 @@ TEST_F(Cli, FullOutputFileSystemIsReportedBeforeAnyWork) {
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const CliResult sim = stride("simulate test/data/run_solution.yaml -o " + mnt + "/sim");
     ::umount(mnt.c_str());
-    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_EQ(r.status, 1) << r.err;
     EXPECT_NE(r.err.find(mnt + "/out"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("No space left on device"), std::string::npos) << r.err;
     EXPECT_LT(seconds, 30.0);
-    EXPECT_EQ(sim.status, 2) << sim.err;
+    EXPECT_EQ(sim.status, 1) << sim.err;
     EXPECT_NE(sim.err.find("No space left on device"), std::string::npos) << sim.err;
 }

@@ -181,12 +181,17 @@ TEST(HillMuscleInModel, BadInputNamesFileLineAndKey) {
     EXPECT_EQ(pcsa.key(), "muscles[2].pcsa");
     EXPECT_EQ(pcsa.line(), lineOf(text, "pcsa: 108.8"));
 
-    // A default applies to every muscle; its error points at muscle_defaults' line.
+    // A default applies to every muscle; its error points at muscle_defaults'
+    // line and key (not at the first muscle's).
     auto ecc = buildError("ecc_plateau: 1.45", "ecc_plateau: 0.8");
-    EXPECT_EQ(ecc.key(), "muscles[0].ecc_plateau");
+    EXPECT_EQ(ecc.key(), "muscle_defaults.ecc_plateau");
     EXPECT_EQ(ecc.line(), lineOf(text, "ecc_plateau: 1.45"));
 
     auto unknown = buildError("    ft: 0.50\n    path: {coordinates: [knee]",
                               "    ft: 0.50\n    pcsa_cm2: 3\n    path: {coordinates: [knee]");
     EXPECT_EQ(unknown.key(), "muscles[2].pcsa_cm2") << unknown.what();
+    EXPECT_EQ(unknown.line(), lineOf(text, "    ft: 0.50\n    path: {coordinates: [knee]") + 1) << unknown.what();
+    auto unknownDefault = buildError("  vmax: 12.0", "  vmax_typo: 1\n  vmax: 12.0");
+    EXPECT_EQ(unknownDefault.key(), "muscle_defaults.vmax_typo") << unknownDefault.what();
+    EXPECT_EQ(unknownDefault.line(), lineOf(text, "  vmax: 12.0")) << unknownDefault.what();
 }

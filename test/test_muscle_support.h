@@ -13,7 +13,14 @@ inline std::string shippedModelPath() { return std::string(STRIDE_SOURCE_DIR) + 
 
 // Entry keys override the defaults.
 inline Config mergedMuscleEntry(const Config& file, std::size_t i) {
-    return Config::withDefaults(file["muscles"].at(i), file["muscle_defaults"]);
+    const Config entry = file["muscles"].at(i);
+    // Named, not `file["muscle_defaults"].node()` in the loop header: node()
+    // returns a reference into the Config, which would die before the loop.
+    const Config defaults = file["muscle_defaults"];
+    YAML::Node merged(YAML::NodeType::Map);
+    for (const auto& kv : defaults.node()) merged[kv.first.Scalar()] = kv.second;
+    for (const auto& kv : entry.node()) merged[kv.first.Scalar()] = kv.second;
+    return Config(merged, std::make_shared<const std::string>(file.file()), entry.path());
 }
 
 inline Config shippedMuscleEntry(const std::string& name) {
