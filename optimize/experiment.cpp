@@ -141,8 +141,8 @@ Experiment Experiment::loadFile(const std::string& path, const SweepVariant* var
     if (c.has("failure")) {
         const Config f = c["failure"];
         f.allowOnly({"cost", "per_missing_fraction"});
-        e.failure.base = f.number("cost", e.failure.base);
-        e.failure.perMissingFraction = f.number("per_missing_fraction", e.failure.perMissingFraction);
+        if (f.has("cost")) e.failure.base = f.positive("cost");  // (belowFailures divides it)
+        if (f.has("per_missing_fraction")) e.failure.perMissingFraction = f.nonNegative("per_missing_fraction");
     }
     if (c.has("reference")) e.referencePath = readable("reference");
     for (const auto& t : e.costTerms) makeCostTerm(t);  // unknown types and bad options, before any work
@@ -173,6 +173,7 @@ Experiment Experiment::loadFile(const std::string& path, const SweepVariant* var
         const Config k = c["checkpoint"];
         k.allowOnly({"every_evaluations", "every_seconds"});
         if (k.has("every_evaluations")) e.checkpointEveryEvaluations = k.integer("every_evaluations");
+        if (e.checkpointEveryEvaluations < 0) k["every_evaluations"].fail("must not be negative (0: by time only)");
         if (k.has("every_seconds")) e.checkpointEverySeconds = k.positive("every_seconds");
     }
     return e;

@@ -219,6 +219,8 @@ void expectOnlyWholeFiles(const std::string& dir) {
                 EXPECT_GT(stride::readCsv(path).numColumns(), 0u);
             } else if (name == "states.sto" || name == "outputs.sto") {
                 stride::readSto(path);  // nRows and nColumns must match the data
+            } else if (name == "INCOMPLETE") {
+                // The marker of a killed run (common/run_directory.h): not whole, and it says so.
             } else {
                 ADD_FAILURE() << "unexpected file " << path;
             }
@@ -295,6 +297,7 @@ TEST(KillResume, KilledAtRandomMomentsAndResumedEndsBitForBitLikeAnUninterrupted
         ASSERT_EQ(waitExitStatus(startOptimize(dir, true, log)), 0) << readText(log);
         EXPECT_EQ(readText(dir + "/best.yaml"), whole) << "trial " << trial;
         expectOnlyWholeFiles(dir);
+        EXPECT_FALSE(fs::exists(dir + "/INCOMPLETE")) << "a finished run still marked incomplete";
     }
     std::printf("kill-resume: %d kills (%d of a running job), %d resumes from a checkpoint\n", kills, killedRunning,
                 resumedFromCheckpoint);
