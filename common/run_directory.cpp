@@ -100,6 +100,7 @@ RunDirectory::RunDirectory(std::string dir, std::vector<std::string> runFiles, b
 void RunDirectory::begin() {
     uncaught_ = std::uncaught_exceptions();
     created_ = makeWritableDirectory(dir_);
+    hadMarker_ = isIncompleteRun(dir_);
     begun_ = true;
     removeStaleTemporaries(dir_);
     std::error_code ec;
@@ -121,6 +122,14 @@ void RunDirectory::begin() {
 void RunDirectory::finish() {
     if (::unlink((dir_ + "/" + kIncompleteMarker).c_str()) != 0 && errno != ENOENT)
         throw FileWriteError(dir_ + "/" + kIncompleteMarker, std::string("cannot remove: ") + std::strerror(errno));
+    finished_ = true;
+}
+
+void RunDirectory::abandon() {
+    if (!begun_ || finished_) return;
+    std::error_code ec;
+    if (!hadMarker_) fs::remove(fs::path(dir_) / kIncompleteMarker, ec);
+    if (created_ && fs::is_empty(dir_, ec)) fs::remove(dir_, ec);
     finished_ = true;
 }
 

@@ -51,6 +51,10 @@ public:
 
     void begin();
     void finish();
+    // Bad input found after begin(): the marker goes again unless the
+    // directory had one before (a refused --resume leaves the run as it was),
+    // and so does the directory if begin() created it and it holds nothing.
+    void abandon();
     const std::string& path() const { return dir_; }
 
 private:
@@ -60,6 +64,7 @@ private:
     bool created_ = false;
     bool begun_ = false;
     bool finished_ = false;
+    bool hadMarker_ = false;
     int uncaught_ = 0;
 };
 

@@ -304,6 +304,11 @@ OptimizationOutcome runOptimization(JobPart& part, const OptimizeJobOptions& o,
 
 }  // namespace
 
+namespace {
+int runParts(JobPart& part, const OptimizeJobOptions& o, const BatchEvaluatorMaker& makeEvaluator, int threads,
+             int ranks);
+}  // namespace
+
 int runJobPart(JobPart& part, const OptimizeJobOptions& o, const BatchEvaluatorMaker& makeEvaluator,
                int threads, int ranks) {
     Experiment& e = part.experiment;
@@ -316,11 +321,23 @@ int runJobPart(JobPart& part, const OptimizeJobOptions& o, const BatchEvaluatorM
     files.insert(files.end(), {"best.yaml", "history.csv", "checkpoint", "model.yaml", "attempt_*"});
     RunDirectory dir(part.outDir, files, o.resume);
     dir.begin();
-    if (!e.boundRule.enabled) {
-        const int status = runOptimization(part, o, makeEvaluator, threads, ranks).status;
+    try {
+        const int status = runParts(part, o, makeEvaluator, threads, ranks);
         if (status == 0) dir.finish();
         return status;
+    } catch (const InputError&) {
+        dir.abandon();  // e.g. a --resume of another problem: the run stays as it was
+        throw;
     }
+}
+
+namespace {
+
+// The optimization of one part, or the bound rule's attempts.
+int runParts(JobPart& part, const OptimizeJobOptions& o, const BatchEvaluatorMaker& makeEvaluator, int threads,
+             int ranks) {
+    Experiment& e = part.experiment;
+    if (!e.boundRule.enabled) return runOptimization(part, o, makeEvaluator, threads, ranks).status;
 
     // The bound rule: attempt k in DIR/attempt_k, each from the optimum of
     // the one before; DIR gets the last attempt's best and a summary of all.
@@ -371,9 +388,10 @@ int runJobPart(JobPart& part, const OptimizeJobOptions& o, const BatchEvaluatorM
     prepareOutputDirectory(part.outDir);
     const std::string measures = writeBest(part.outDir, attempt.experiment, last.best, o.experimentFile, nullptr, nullptr);
     writeFileAtomically(part.outDir + "/summary.yaml", measures + last.optimizationBlock + record.str());
-    dir.finish();
     return 0;
 }
+
+}  // namespace
 
 int runOptimizeJob(const OptimizeJobOptions& o) {
 #ifdef STRIDE_HAVE_MPI

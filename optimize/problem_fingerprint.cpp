@@ -1,5 +1,7 @@
 #include "optimize/problem_fingerprint.h"
 
+#include "common/atomic_file.h"
+
 #include <cinttypes>
 #include <cstdio>
 #include <set>
@@ -44,6 +46,7 @@ ProblemFingerprint problemFingerprint(const Experiment& e) {
     for (const auto& v : e.variables.variables()) vars += v.name + " " + number(v.lower) + " " + number(v.upper) + "\n";
     f.emplace_back("variables", hashText(vars));
     f.emplace_back("variant", hashText(e.variant));
+    if (!e.referencePath.empty()) f.emplace_back("reference", hashText(readWholeFile(e.referencePath)));  // its data
     if (e.file.empty()) return f;  // an experiment made in code has no file sections
     const Config c = Config::loadFile(e.file);
     for (const auto& key : c.keys())

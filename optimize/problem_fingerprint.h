@@ -4,7 +4,7 @@
 // One hash per part of the problem: the model after every model change, the
 // start solution (after start_excitations/_scale), the decision variables
 // with their bounds as this run has them (a sweep variant's, a bound-rule
-// attempt's), the sweep variant, and every top-level section of the
+// attempt's), the sweep variant, the reference data's content, and every top-level section of the
 // experiment file except those that only say how long or how often (name,
 // description, budget, checkpoint) and `sweep:` (its effect is in the model
 // and the variables). Sections are hashed generically, as written, so a

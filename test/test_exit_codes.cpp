@@ -244,6 +244,7 @@ TEST_F(ExitCodes, ResumeOfAChangedExperimentIsRefusedNamingTheChange) {
         const std::string changed = experiment("tiny.yaml", c.from, c.to);
         const CliResult r = stride("optimize " + changed + " -o " + out + " --threads 1 --budget 9 --resume --quiet");
         expectBadInput(r, c.part, c.from + " -> " + c.to);
+        EXPECT_FALSE(fs::exists(out + "/INCOMPLETE")) << "a refused resume marked the finished run";
     }
     experiment("tiny.yaml");
     stride::testing::writeText(out + "/.checkpoint.tmp.AbC123", "half a write");
