@@ -105,7 +105,7 @@ endif()
 # --- the exit-code promise (issue 30): one test per class of defect ---
 stride_test(test_option_parser SOURCES test_option_parser.cpp test_yaml_input.cpp test_run_directory.cpp
   LIBS stride_common)
-stride_test(test_exit_codes SOURCES test_exit_codes.cpp)
+stride_test(test_exit_codes SOURCES test_exit_codes.cpp LIBS stride_simulate)
 target_compile_definitions(test_exit_codes PRIVATE STRIDE_EXE="$<TARGET_FILE:stride>")
 target_include_directories(test_exit_codes PRIVATE ${PROJECT_SOURCE_DIR})
 add_dependencies(test_exit_codes stride)

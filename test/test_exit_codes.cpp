@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "simulate/setting_bounds.h"
 #include "test/cli_support.h"
 
 namespace fs = std::filesystem;
@@ -253,4 +254,14 @@ TEST_F(ExitCodes, ResumeOfAChangedExperimentIsRefusedNamingTheChange) {
     EXPECT_EQ(same.status, 0) << same.err;
     EXPECT_FALSE(fs::exists(out + "/.checkpoint.tmp.AbC123"));
     EXPECT_FALSE(fs::exists(out + "/.history.csv.tmp.XyZ789"));
+}
+
+// Every bound of the table is documented with its interval (so the docs
+// cannot drift from what the checker does).
+TEST_F(ExitCodes, EverySettingBoundIsDocumented) {
+    const std::string doc = readText(source() + "/docs/command_line.md");
+    for (const auto& b : stride::settingBounds()) {
+        const std::string row = std::string("| `") + b.key + "` | " + b.bound.text() + " |";
+        EXPECT_NE(doc.find(row), std::string::npos) << "docs/command_line.md lacks the row " << row;
+    }
 }
