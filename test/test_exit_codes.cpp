@@ -265,3 +265,13 @@ TEST_F(ExitCodes, EverySettingBoundIsDocumented) {
         EXPECT_NE(doc.find(row), std::string::npos) << "docs/command_line.md lacks the row " << row;
     }
 }
+
+// A model that only a change makes invalid is reported at the experiment's
+// model_changes line (the changed value has no line in the model file).
+TEST_F(ExitCodes, AnInvalidChangedModelNamesTheExperimentsLine) {
+    const std::string e = experiment("changed.yaml", "seed: 3", "seed: 3\nmodel_changes:\n  - {muscles: all, set: {pcsa: -5}}");
+    const int line = lineOf(readText(e), "  - {muscles: all, set: {pcsa: -5}}");  // the list, at its first entry
+    expectBadInput(stride("optimize " + e + " -o " + dir_ + "/o"), e + ":" + std::to_string(line) + ": key 'model_changes'",
+                   "pcsa -5 by a model change");
+    EXPECT_FALSE(fs::exists(dir_ + "/o"));
+}
