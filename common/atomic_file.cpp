@@ -111,11 +111,14 @@ void writeFileAtomically(const std::string& path, const std::string& contents) {
     }
 }
 
-std::string readWholeFile(const std::string& path) {
+std::string readWholeFile(const std::string& path, std::size_t maxBytes) {
     struct stat info {};
     if (::stat(path.c_str(), &info) != 0)
         throw InputError(path, 0, "", "cannot open file: " + systemReason(errno));
     if (S_ISDIR(info.st_mode)) throw InputError(path, 0, "", "is a directory, not a file");
+    if (S_ISREG(info.st_mode) && static_cast<std::size_t>(info.st_size) > maxBytes)
+        throw InputError(path, 0, "", "the file is " + std::to_string(info.st_size) + " bytes; this input is limited to " +
+                                          std::to_string(maxBytes >> 20) + " MiB");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(path, 0, "", "cannot open file: " + systemReason(errno));
     std::ostringstream ss;

@@ -7,6 +7,7 @@
 // This is the one atomic writer of the project: tables (common/table.h),
 // summaries and optimizer checkpoints should all go through it.
 #pragma once
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 
@@ -32,7 +33,9 @@ private:
 void writeFileAtomically(const std::string& path, const std::string& contents);
 
 // The whole content of a file. Throws InputError (common/input_error.h: file,
-// line 0) if it cannot be opened or read.
-std::string readWholeFile(const std::string& path);
+// line 0) if it cannot be opened or read, or if it is larger than `maxBytes`
+// (refused before reading: inputs are parsed into far larger trees).
+constexpr std::size_t kMaxTableBytes = std::size_t(256) << 20;  // CSV and .sto inputs: 256 MiB
+std::string readWholeFile(const std::string& path, std::size_t maxBytes = kMaxTableBytes);
 
 }  // namespace stride

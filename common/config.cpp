@@ -2,8 +2,6 @@
 
 #include "common/atomic_file.h"
 
-#include <sys/stat.h>
-
 #include <cmath>
 #include <map>
 #include <set>
@@ -114,15 +112,10 @@ Config Config::loadString(const std::string& text, const std::string& name) {
 }
 
 Config Config::loadFile(const std::string& path) {
-    // Refused before reading: parsing a huge file would take gigabytes first.
-    struct stat st {};
-    if (::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode) &&
-        static_cast<std::size_t>(st.st_size) > kMaxFileBytes)
-        throw InputError(path, 0, "", "the file is " + std::to_string(st.st_size) +
-                                          " bytes; input files are limited to 16 MiB");
-    // readWholeFile names the system's reason and refuses a directory (which
-    // std::ifstream would "open" and read as an empty document).
-    return loadString(readWholeFile(path), path);
+    // readWholeFile names the system's reason, refuses a directory (which
+    // std::ifstream would "open" and read as an empty document) and a file
+    // over the limit before reading it (parsing would take gigabytes first).
+    return loadString(readWholeFile(path, kMaxFileBytes), path);
 }
 
 int Config::line() const { return line_; }
