@@ -1,8 +1,11 @@
 #include "optimize/design_variables.h"
 
+#include "simulate/setting_bounds.h"
+
 #include <algorithm>
 #include <cmath>
 
+#include "common/table.h"
 #include "optimize/option_reading.h"
 
 namespace stride {
@@ -46,6 +49,20 @@ DesignVariables DesignVariables::parse(const Config& b, const Solution& start,
                  "trunk_velocity", "arm_swing", "mtp_stiffness", "stride_duration"});
     DesignVariables dv;
     auto add = [&](std::string name, double lo, double hi, std::function<double&(Solution&)> ref) {
+        // A value of the solution must stay where a solution file accepts it
+        // (simulate/setting_bounds.h), or best.yaml would not load again.
+        static const std::pair<const char*, const char*> kSolutionKeys[] = {
+            {"initial_angle.", "initial.angles_deg"}, {"initial_speed.", "initial.speeds_deg_per_s"},
+            {"trunk_velocity.x", "trunk_velocity.x"}, {"trunk_velocity.y", "trunk_velocity.y"},
+            {"arm_swing.amplitude_bw", "arm_swing.amplitude_bw"}, {"arm_swing.phase", "arm_swing.phase"},
+            {"mtp_stiffness", "mtp_stiffness"}, {"stride_duration", "stride_duration"}};
+        for (const auto& [prefix, key] : kSolutionKeys)
+            if (name.rfind(prefix, 0) == 0) {
+                const Bound& bound = settingBound(key);
+                if (!bound.contains(lo) || !bound.contains(hi))
+                    b.fail("the bounds of '" + name + "', [" + formatNumber(lo) + ", " + formatNumber(hi) +
+                           "], leave what a solution accepts: " + bound.text() + " (" + bound.reason + ")");
+            }
         dv.vars_.push_back({std::move(name), lo, hi, std::move(ref)});
     };
     if (b.has("excitations")) {

@@ -108,6 +108,25 @@ int threadsOf(const OptimizeJobOptions& o) {
     return o.threads > 0 ? o.threads : static_cast<int>(hw);
 }
 
+namespace {
+// What makes a part fail before its first evaluation, checked before any
+// part runs or any directory is made: its directory (a previous run, without
+// --force or --resume) and a budget too small for the optimizer's first batch.
+void checkBeforeRunning(const JobPart& part, const OptimizeJobOptions& o) {
+    checkRunDirectory(part.outDir, o.force, o.resume);
+    const Experiment& e = part.experiment;
+    const std::int64_t budget = o.maxEvaluations >= 0 ? o.maxEvaluations : e.budget.maxEvaluations;
+    const auto optimizer = makeOptimizer(e.optimizer);
+    const std::size_t firstBatch = optimizer->firstBatchSize(e.dimension());
+    if (budget > 0 && static_cast<std::size_t>(budget) < firstBatch)
+        throw InputError(o.maxEvaluations >= 0 ? "command line" : e.file, 0,
+                         o.maxEvaluations >= 0 ? "--budget" : "budget.evaluations",
+                         "a budget of " + std::to_string(budget) + " evaluations ends before the first batch of " +
+                             std::to_string(firstBatch) + " candidates of " + optimizer->name() +
+                             ": give at least that many");
+}
+}  // namespace
+
 std::vector<JobPart> loadJobParts(const OptimizeJobOptions& o) {
     const std::vector<SweepVariant> variants = readSweep(Config::loadFile(o.experimentFile));
     std::vector<JobPart> parts;
@@ -115,7 +134,7 @@ std::vector<JobPart> loadJobParts(const OptimizeJobOptions& o) {
         if (!o.variants.empty())
             throw InputError(o.experimentFile, 0, "--variants", "the experiment has no sweep");
         parts.push_back({Experiment::loadFile(o.experimentFile), o.outDir});
-        checkRunDirectory(o.outDir, o.force, o.resume);
+        checkBeforeRunning(parts.back(), o);
         return parts;
     }
     // --variants picks some (a sweep shared between processes or sessions);
@@ -132,7 +151,7 @@ std::vector<JobPart> loadJobParts(const OptimizeJobOptions& o) {
             continue;
         parts.push_back({Experiment::loadFile(o.experimentFile, &v), o.outDir + "/" + v.name});
     }
-    for (const auto& p : parts) checkRunDirectory(p.outDir, o.force, o.resume);
+    for (const auto& p : parts) checkBeforeRunning(p, o);
     return parts;
 }
 
@@ -196,13 +215,6 @@ OptimizationOutcome runOptimization(JobPart& part, const OptimizeJobOptions& o,
     rs.budget = e.budget;
     if (o.maxEvaluations >= 0) rs.budget.maxEvaluations = o.maxEvaluations;
     if (o.maxSeconds > 0) rs.budget.maxSeconds = o.maxSeconds;
-    const std::size_t firstBatch = optimizer->firstBatchSize(e.dimension());
-    if (rs.budget.maxEvaluations > 0 && static_cast<std::size_t>(rs.budget.maxEvaluations) < firstBatch)
-        throw InputError(o.maxEvaluations >= 0 ? "command line" : e.file, 0,
-                         o.maxEvaluations >= 0 ? "--budget" : "budget.evaluations",
-                         "a budget of " + std::to_string(rs.budget.maxEvaluations) +
-                             " evaluations ends before the first batch of " + std::to_string(firstBatch) +
-                             " candidates of " + optimizer->name() + ": give at least that many");
     rs.start = e.variables.encode(e.start);
     const ProblemFingerprint problem = problemFingerprint(e);
     if (o.resume && fs::exists(checkpointPath)) {
