@@ -57,15 +57,20 @@ void rejectSecondDocument(const std::string& text, const std::string& name) {
 struct TreeCheck {
     const std::string& name;
     std::size_t visited = 0;
-    static constexpr std::size_t kMaxNodes = 4000000;
+    static constexpr std::size_t kMaxNodes = 1000000;
     static constexpr int kMaxDepth = 500;
 
+    static std::string shortened(const std::string& path) {
+        return path.size() > 120 ? path.substr(0, 120) + "..." : path;
+    }
     void visit(const YAML::Node& n, const std::string& path, int depth) {
         if (++visited > kMaxNodes)
-            throw InputError(name, markLine(n), path, "the document expands (through aliases) to more than " +
-                                                          std::to_string(kMaxNodes) + " nodes");
-        if (depth > kMaxDepth)
-            throw InputError(name, markLine(n), path, "nested deeper than " + std::to_string(kMaxDepth) + " levels");
+            throw InputError(name, markLine(n), shortened(path),
+                             "the document expands (through aliases) to more than " + std::to_string(kMaxNodes) +
+                                 " nodes");
+        if (depth > kMaxDepth)  // (an anchor that contains its own alias, too)
+            throw InputError(name, markLine(n), shortened(path),
+                             "nested deeper than " + std::to_string(kMaxDepth) + " levels");
         if (n.IsMap()) {
             std::map<std::string, int> seen;
             for (const auto& kv : n) {

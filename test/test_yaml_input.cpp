@@ -77,3 +77,17 @@ TEST(YamlInput, DefaultsAreReadWhereTheyAreWritten) {
         EXPECT_EQ(e.line(), 3);
     }
 }
+
+// Aliases are followed with a cap: an anchor that contains itself, or nested
+// aliases that expand without bound, are input errors, not a hang or a crash.
+TEST(YamlInput, SelfReferenceAndAliasBombsAreInputErrors) {
+    EXPECT_EQ(errorOf("a: &x [*x]\n").first, 1);
+    std::string bomb = "a0: &a0 [1]\n";
+    for (int i = 1; i < 8; ++i) {
+        bomb += "a" + std::to_string(i) + ": &a" + std::to_string(i) + " [";
+        for (int k = 0; k < 10; ++k) bomb += (k ? ", *a" : "*a") + std::to_string(i - 1);
+        bomb += "]\n";
+    }
+    EXPECT_GT(errorOf(bomb).first, 0);
+    EXPECT_EQ(errorOf("a: &x {k: 1}\nb: *x\n").first, 0);  // an ordinary alias
+}
