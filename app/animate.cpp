@@ -15,6 +15,8 @@
 #include <limits>
 
 #include "app/commands.h"
+
+#include "common/option_parser.h"
 #include "app/run_input.h"
 #include "app/shared_files.h"
 #include "common/input_error.h"
@@ -26,11 +28,6 @@ extern char** environ;
 
 namespace {
 
-const char* kAnimateUsage =
-    "usage: stride animate RUN_DIR|SOLUTION.yaml -o FILE.gif|FILE.mp4 [--fps N]\n"
-    "  the stick figure of the simulated full stride (legs in two colours, each foot's GRF at its\n"
-    "  centre of pressure, time and stride phase); GIF needs python3-matplotlib and python3-pil,\n"
-    "  MP4 also ffmpeg\n";
 
 bool onPath(const std::string& program) {
     const char* path = std::getenv("PATH");
@@ -103,28 +100,16 @@ stride::Table frames(const stride::SimulationRun& run) {
 }  // namespace
 
 int animateCommand(const std::vector<std::string>& args) {
-    std::string input, output, fps = "30";
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        const std::string& a = args[i];
-        auto value = [&]() -> std::string {
-            if (i + 1 >= args.size()) throw stride::InputError("", 0, a, "option needs a value");
-            return args[++i];
-        };
-        if (a == "-o" || a == "--output") output = value();
-        else if (a == "--fps") {
-            fps = value();
-            char* end = nullptr;
-            const long v = std::strtol(fps.c_str(), &end, 10);
-            if (fps.empty() || *end != '\0' || v < 1 || v > 120)
-                throw stride::InputError("", 0, a, "expected an integer in [1, 120], found '" + fps + "'");
-        } else if (!a.empty() && a[0] == '-') throw stride::InputError("", 0, a, "unknown option");
-        else if (input.empty()) input = a;
-        else throw stride::InputError("", 0, a, "unexpected argument");
-    }
-    if (input.empty() || output.empty()) {
-        std::cerr << kAnimateUsage;
-        return 2;
-    }
+    std::string input, output;
+    int fpsValue = 30;
+    stride::OptionParser p("animate", "A stick-figure animation of a run's simulated full stride (both legs, the "
+                                      "GRF at the centre of pressure, the ground, time and phase).");
+    p.positional("RUN_DIR|SOLUTION.yaml", "a run directory (its best.yaml) or a solution file", &input);
+    p.text("-o", "FILE.gif|FILE.mp4", "the animation (MP4 needs ffmpeg)", &output, true);
+    p.alias("--output", "-o");
+    p.integer("--fps", "N", "frames per second", 1, 120, &fpsValue);
+    if (!p.parse(args)) return 0;
+    const std::string fps = std::to_string(fpsValue);
     if (!endsWith(output, ".gif") && !endsWith(output, ".mp4"))
         throw stride::InputError("", 0, "-o", "the animation must be a .gif or an .mp4 file, found '" + output + "'");
     if (endsWith(output, ".mp4") && !onPath("ffmpeg"))

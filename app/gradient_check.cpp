@@ -16,6 +16,8 @@
 #include <vector>
 
 #include "app/commands.h"
+
+#include "common/option_parser.h"
 #include "common/input_error.h"
 #include "optimize/experiment.h"
 #include "optimize/finite_differences.h"
@@ -68,34 +70,15 @@ int gradientCheckCommand(const std::vector<std::string>& args) {
     std::string experimentFile, solutionFile;
     int threads = 0;
     double step = 1e-6;
-    auto value = [&](std::size_t& i) -> std::string {
-        if (i + 1 >= args.size()) throw stride::InputError("", 0, args[i], "needs a value");
-        return args[++i];
-    };
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        const std::string& a = args[i];
-        if (a == "--solution") solutionFile = value(i);
-        else if (a == "--threads") {
-            const std::string v = value(i);
-            char* end = nullptr;
-            const long n = std::strtol(v.c_str(), &end, 10);
-            if (v.empty() || *end || n < 1 || n > 1024)
-                throw stride::InputError("", 0, "--threads", "expected an integer in [1, 1024], found '" + v + "'");
-            threads = static_cast<int>(n);
-        } else if (a == "--step") {
-            const std::string v = value(i);
-            char* end = nullptr;
-            step = std::strtod(v.c_str(), &end);
-            if (v.empty() || *end || !(step > 0 && step <= 0.01))
-                throw stride::InputError("", 0, "--step", "expected a number in (0, 0.01], found '" + v + "'");
-        } else if (!a.empty() && a[0] == '-') throw stride::InputError("", 0, a, "unknown option");
-        else if (experimentFile.empty()) experimentFile = a;
-        else throw stride::InputError("", 0, a, "unexpected argument");
-    }
-    if (experimentFile.empty()) {
-        std::fprintf(stderr, "usage: stride gradient-check EXPERIMENT.yaml [--solution S] [--threads N] [--step H]\n");
-        return 2;
-    }
+    stride::OptionParser p("gradient-check", "Finite-difference gradients of an experiment's objective and "
+                                             "constraints at steps H and 10 H, and forward vs central: the median "
+                                             "and worst relative difference over the variables.");
+    p.positional("EXPERIMENT.yaml", "the experiment", &experimentFile);
+    p.text("--solution", "S", "the point (default: the experiment's start)", &solutionFile);
+    p.integer("--threads", "N", "worker threads (0: one per core)", 0, stride::kMaxThreads, &threads);
+    p.number("--step", "H", "the finite-difference step in the unit box", stride::Bound{0, 0.01, true, false,
+             "a step in the unit box: positive, at most 1 %"}, &step);
+    if (!p.parse(args)) return 0;
     stride::Experiment e = stride::Experiment::loadFile(experimentFile);
     stride::setInitialScales(e);  // the experiment's scales, from its start
     const stride::Solution at = solutionFile.empty() ? e.start : stride::Solution::loadFile(solutionFile);

@@ -13,6 +13,7 @@
 #include "optimize/cost_term.h"
 #include "optimize/model_changes.h"
 #include "optimize/option_reading.h"
+#include "simulate/setting_bounds.h"
 
 namespace stride {
 
@@ -60,7 +61,17 @@ Experiment Experiment::loadFile(const std::string& path, const SweepVariant* var
         e.model = e.model.derived(applyModelChanges(e.model, variant->modelChanges), "");
         e.modelChanged = true;
     }
-    auto model = RunnerModel::build(e.model);  // checks the (changed) model now
+    // Checks the (changed) model now. A changed value has no line in the
+    // model file: the error names the change that made it, in this file.
+    std::unique_ptr<RunnerModel> model;
+    try {
+        model = RunnerModel::build(e.model);
+    } catch (const InputError& err) {
+        if (!e.modelChanged || err.file() != e.modelPath) throw;
+        const Config where = variant ? variant->modelChanges : c["model_changes"];
+        throw InputError(where.file(), where.line(), where.path(),
+                         "the model after these changes is invalid: " + err.key() + ": " + err.reason());
+    }
     if (c.has("start_excitations")) {
         const double u = c.inRange("start_excitations", 0, 1);
         for (const auto& g : model->channelNames()) e.start.excitations[g].assign(ControlValues::kNodes, u);
@@ -130,8 +141,8 @@ Experiment Experiment::loadFile(const std::string& path, const SweepVariant* var
     if (c.has("failure")) {
         const Config f = c["failure"];
         f.allowOnly({"cost", "per_missing_fraction"});
-        e.failure.base = f.number("cost", e.failure.base);
-        e.failure.perMissingFraction = f.number("per_missing_fraction", e.failure.perMissingFraction);
+        if (f.has("cost")) e.failure.base = f.positive("cost");  // (belowFailures divides it)
+        if (f.has("per_missing_fraction")) e.failure.perMissingFraction = f.nonNegative("per_missing_fraction");
     }
     if (c.has("reference")) e.referencePath = readable("reference");
     for (const auto& t : e.costTerms) makeCostTerm(t);  // unknown types and bad options, before any work
@@ -147,10 +158,13 @@ Experiment Experiment::loadFile(const std::string& path, const SweepVariant* var
         const Config s = c["simulation"];
         s.allowOnly({"integrator", "accuracy", "full_stride", "fixed_steps"});
         e.simulation.integrator = s.string("integrator", "");
-        if (s.has("accuracy")) e.simulation.accuracy = s.inRange("accuracy", 1e-14, 1);
+        if (!e.simulation.integrator.empty() && !isKnownIntegrator(e.simulation.integrator))
+            s["integrator"].fail("unknown integrator '" + e.simulation.integrator + "' (" + knownIntegratorsText() + ")");
+        if (s.has("accuracy")) e.simulation.accuracy = s.within("accuracy", settingBound("accuracy"));
         if (s.has("full_stride")) e.simulation.fullStride = s.boolean("full_stride") ? 1 : 0;
         if (s.has("fixed_steps")) e.simulation.fixedSteps = readFixedSteps(s);
     }
+    settingsFor(*model, e.simulation);  // the (changed) model's simulation block, as simulate reads it
     e.optimizer = c["optimizer"];
     if (c.has("budget")) {
         const Config b = c["budget"];
@@ -168,6 +182,7 @@ Experiment Experiment::loadFile(const std::string& path, const SweepVariant* var
         const Config k = c["checkpoint"];
         k.allowOnly({"every_evaluations", "every_seconds"});
         if (k.has("every_evaluations")) e.checkpointEveryEvaluations = k.integer("every_evaluations");
+        if (e.checkpointEveryEvaluations < 0) k["every_evaluations"].fail("must not be negative (0: by time only)");
         if (k.has("every_seconds")) e.checkpointEverySeconds = k.positive("every_seconds");
     }
     return e;

@@ -11,11 +11,13 @@
 #include <thread>
 
 #include "common/atomic_file.h"
+#include "common/run_directory.h"
 #include "common/table.h"
 #include "optimize/checkpoint_io.h"
 #include "optimize/experiment.h"
 #include "optimize/option_reading.h"
 #include "optimize/optimizer_registry.h"
+#include "optimize/problem_fingerprint.h"
 #include "optimize/runner_evaluator.h"
 #include "optimize/mpi_launch.h"
 #ifdef STRIDE_HAVE_MPI
@@ -139,6 +141,25 @@ int threadsOf(const OptimizeJobOptions& o) {
     return o.threads > 0 ? o.threads : static_cast<int>(hw);
 }
 
+namespace {
+// What makes a part fail before its first evaluation, checked before any
+// part runs or any directory is made: its directory (a previous run, without
+// --force or --resume) and a budget too small for the optimizer's first batch.
+void checkBeforeRunning(const JobPart& part, const OptimizeJobOptions& o) {
+    checkRunDirectory(part.outDir, o.force, o.resume);
+    const Experiment& e = part.experiment;
+    const std::int64_t budget = o.maxEvaluations >= 0 ? o.maxEvaluations : e.budget.maxEvaluations;
+    const auto optimizer = makeOptimizer(e.optimizer);
+    const std::size_t firstBatch = optimizer->firstBatchSize(e.dimension());
+    if (budget > 0 && static_cast<std::size_t>(budget) < firstBatch)
+        throw InputError(o.maxEvaluations >= 0 ? "command line" : e.file, 0,
+                         o.maxEvaluations >= 0 ? "--budget" : "budget.evaluations",
+                         "a budget of " + std::to_string(budget) + " evaluations ends before the first batch of " +
+                             std::to_string(firstBatch) + " candidates of " + optimizer->name() +
+                             ": give at least that many");
+}
+}  // namespace
+
 std::vector<JobPart> loadJobParts(const OptimizeJobOptions& o) {
     const std::vector<SweepVariant> variants = readSweep(Config::loadFile(o.experimentFile));
     std::vector<JobPart> parts;
@@ -146,6 +167,7 @@ std::vector<JobPart> loadJobParts(const OptimizeJobOptions& o) {
         if (!o.variants.empty())
             throw InputError(o.experimentFile, 0, "--variants", "the experiment has no sweep");
         parts.push_back({Experiment::loadFile(o.experimentFile), o.outDir});
+        checkBeforeRunning(parts.back(), o);
         return parts;
     }
     // --variants picks some (a sweep shared between processes or sessions);
@@ -165,6 +187,7 @@ std::vector<JobPart> loadJobParts(const OptimizeJobOptions& o) {
         plan += "  " + v.name + ": " + v.description + "\n";
     }
     if (!o.quiet) std::printf("sweep: %zu optimization(s)\n%s", parts.size(), plan.c_str());
+    for (const auto& p : parts) checkBeforeRunning(p, o);
     return parts;
 }
 
@@ -210,8 +233,9 @@ OptimizationOutcome runOptimization(JobPart& part, const OptimizeJobOptions& o,
     namespace fs = std::filesystem;
     Experiment& e = part.experiment;
     const std::string& outDir = part.outDir;
-    prepareOutputDirectory(outDir);
     auto optimizer = makeOptimizer(e.optimizer);
+    prepareOutputDirectory(outDir);
+    removeStaleTemporaries(outDir);  // of writes a kill interrupted
     if (!o.quiet)
         std::fprintf(stderr, "[optimize %s] %zu decision variables, %s, %zu candidates per batch\n", e.name.c_str(),
                      e.dimension(), optimizer->name().c_str(), optimizer->candidatesPerBatch(e.dimension()));
@@ -228,8 +252,12 @@ OptimizationOutcome runOptimization(JobPart& part, const OptimizeJobOptions& o,
     if (o.maxEvaluations >= 0) rs.budget.maxEvaluations = o.maxEvaluations;
     if (o.maxSeconds > 0) rs.budget.maxSeconds = o.maxSeconds;
     rs.start = e.variables.encode(e.start);
+    const ProblemFingerprint problem = problemFingerprint(e);
     if (o.resume && fs::exists(checkpointPath)) {
         rs.resume = Config::loadFile(checkpointPath);
+        if (!checkFingerprint(*rs.resume, problem, e.file))
+            std::fprintf(stderr, "warning: %s has no problem fingerprint (written by an older stride): resuming "
+                                 "without checking that the experiment is unchanged\n", checkpointPath.c_str());
         const Config run = (*rs.resume)["run"];
         Table old;
         if (fs::exists(historyPath)) old = readCsv(historyPath);
@@ -238,12 +266,15 @@ OptimizationOutcome runOptimization(JobPart& part, const OptimizeJobOptions& o,
         if (!o.quiet)
             std::fprintf(stderr, "resuming from %s at %ld evaluations\n", checkpointPath.c_str(),
                          run.integer("evaluations"));
+    } else if (o.resume) {
+        std::fprintf(stderr, "[optimize %s] --resume: no checkpoint in %s, starting fresh\n", e.name.c_str(),
+                     outDir.c_str());
     }
     rs.checkpoint.everyEvaluations = e.checkpointEveryEvaluations;
     rs.checkpoint.everySeconds = e.checkpointEverySeconds;
     rs.checkpoint.write = [&](const std::string& text) {
         writeCsv(history.table(), historyPath);
-        writeFileAtomically(checkpointPath, text);
+        writeFileAtomically(checkpointPath, text + fingerprintYaml(problem));
         checkpointEvaluations = history.evaluations();
     };
     rs.onProgress = [&](const Progress& p) {
@@ -332,12 +363,39 @@ OptimizationOutcome runOptimization(JobPart& part, const OptimizeJobOptions& o,
 
 }  // namespace
 
+namespace {
+int runParts(JobPart& part, const OptimizeJobOptions& o, const BatchEvaluatorMaker& makeEvaluator, int threads,
+             int ranks);
+}  // namespace
+
 int runJobPart(JobPart& part, const OptimizeJobOptions& o, const BatchEvaluatorMaker& makeEvaluator,
                int threads, int ranks) {
     Experiment& e = part.experiment;
     // Scales "initial": the term's magnitude at the start point (same on
     // resume, and kept by the bound rule's repeats: one problem, wider bounds).
     setInitialScales(e);
+    // DIR/INCOMPLETE until the part's last file is written; a fresh run
+    // removes the previous run's files first (checked by loadJobParts).
+    std::vector<std::string> files = kSimulationFiles;
+    files.insert(files.end(), {"best.yaml", "history.csv", "checkpoint", "model.yaml", "attempt_*"});
+    RunDirectory dir(part.outDir, files, o.resume);
+    dir.begin();
+    try {
+        const int status = runParts(part, o, makeEvaluator, threads, ranks);
+        if (status == 0) dir.finish();
+        return status;
+    } catch (const InputError&) {
+        dir.abandon();  // e.g. a --resume of another problem: the run stays as it was
+        throw;
+    }
+}
+
+namespace {
+
+// The optimization of one part, or the bound rule's attempts.
+int runParts(JobPart& part, const OptimizeJobOptions& o, const BatchEvaluatorMaker& makeEvaluator, int threads,
+             int ranks) {
+    Experiment& e = part.experiment;
     if (!e.boundRule.enabled) return runOptimization(part, o, makeEvaluator, threads, ranks).status;
 
     // The bound rule: attempt k in DIR/attempt_k, each from the optimum of
@@ -391,6 +449,8 @@ int runJobPart(JobPart& part, const OptimizeJobOptions& o, const BatchEvaluatorM
     writeFileAtomically(part.outDir + "/summary.yaml", measures + last.optimizationBlock + record.str());
     return 0;
 }
+
+}  // namespace
 
 int runOptimizeJob(const OptimizeJobOptions& o) {
 #ifdef STRIDE_HAVE_MPI
