@@ -8,14 +8,13 @@
 #include <sstream>
 
 #include "app/commands.h"
+
+#include "common/option_parser.h"
 #include "common/config.h"
 #include "common/input_error.h"
 
 namespace {
 
-const char* kCompareUsage =
-    "usage: stride compare DIR|SUMMARY.yaml... [--csv]\n"
-    "  one row per run: status, speed, stride, stance, CoT, peak GRF, criteria, RMSE, evaluations\n";
 
 struct Column {
     std::string header;  // CSV name, e.g. speed_m_per_s
@@ -67,15 +66,11 @@ std::string cell(double v, const char* format) {
 int compareCommand(const std::vector<std::string>& args) {
     bool csv = false;
     std::vector<std::string> inputs;
-    for (const auto& a : args) {
-        if (a == "--csv") csv = true;
-        else if (!a.empty() && a[0] == '-') throw stride::InputError("", 0, a, "unknown option");
-        else inputs.push_back(a);
-    }
-    if (inputs.empty()) {
-        std::cerr << kCompareUsage;
-        return 2;
-    }
+    stride::OptionParser p("compare", "One table of several runs' summaries: speed, stride, stance, CoT, peak GRF, "
+                                      "criteria, RMSE, evaluations.");
+    p.rest("DIR|SUMMARY.yaml", "run directories or summary files", &inputs);
+    p.flag("--csv", "CSV instead of a text table", &csv);
+    if (!p.parse(args)) return 0;
     namespace fs = std::filesystem;
     struct Run {
         std::string name, status;

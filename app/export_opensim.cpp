@@ -5,6 +5,8 @@
 #include <iostream>
 
 #include "app/commands.h"
+
+#include "common/option_parser.h"
 #include "app/run_input.h"
 #include "common/input_error.h"
 #include "opensim_export/opensim_export.h"
@@ -12,32 +14,18 @@
 
 namespace {
 
-const char* kExportUsage =
-    "usage: stride export-opensim RUN_DIR|SOLUTION.yaml -o DIR\n"
-    "  writes DIR/model.osim, motion.mot (the full stride), grf.mot, external_loads.xml\n"
-    "  and path_fit.csv (OpenSim 4.x; docs/opensim.md)\n";
 
 }  // namespace
 
 int exportOpenSimCommand(const std::vector<std::string>& args) {
     std::string input, outDir;
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        const std::string& a = args[i];
-        if (a == "-o" || a == "--output") {
-            if (i + 1 >= args.size()) throw stride::InputError("", 0, a, "option needs a value");
-            outDir = args[++i];
-        } else if (!a.empty() && a[0] == '-') {
-            throw stride::InputError("", 0, a, "unknown option");
-        } else if (input.empty()) {
-            input = a;
-        } else {
-            throw stride::InputError("", 0, a, "unexpected argument");
-        }
-    }
-    if (input.empty() || outDir.empty()) {
-        std::cerr << kExportUsage;
-        return 2;
-    }
+    stride::OptionParser p("export-opensim", "Write a run as OpenSim 4.x files: DIR/model.osim, motion.mot (the "
+                                             "full stride), grf.mot, external_loads.xml and path_fit.csv "
+                                             "(docs/opensim.md).");
+    p.positional("RUN_DIR|SOLUTION.yaml", "a run directory (its best.yaml) or a solution file", &input);
+    p.text("-o", "DIR", "output directory", &outDir, true);
+    p.alias("--output", "-o");
+    if (!p.parse(args)) return 0;
     const std::string solutionFile = solutionFileOf(input);
     const stride::Solution solution = stride::Solution::loadFile(solutionFile);
     stride::prepareOutputDirectory(outDir);
