@@ -51,6 +51,7 @@ add_subdirectory(passive)     # passive joint torques, damping, MTP spring, arm 
 add_subdirectory(analysis)    # measures of a simulated stride (plain functions)
 add_subdirectory(simulate)    # controls -> one step -> stride -> measures -> files
 add_subdirectory(optimize)    # problems, objectives, penalties, optimizers, evaluators
+add_subdirectory(collocation) # the one-step problem by direct collocation with IPOPT
 add_subdirectory(stability)   # step-to-step map, Floquet multipliers, return maps
 add_subdirectory(app)         # the `stride` command
 
@@ -59,7 +60,7 @@ add_subdirectory(app)         # the `stride` command
 # stride::stride links every library; stride::stride_<module> one of them.
 add_library(stride_libraries INTERFACE)
 set_target_properties(stride_libraries PROPERTIES EXPORT_NAME stride)
-target_link_libraries(stride_libraries INTERFACE stride_optimize stride_optimizers stride_stability
+target_link_libraries(stride_libraries INTERFACE stride_collocation stride_optimize stride_optimizers stride_stability
   stride_simulate stride_analysis stride_model stride_muscle_physics stride_contact_physics stride_passive_physics
   stride_common)
 set_target_properties(stride PROPERTIES EXPORT_NAME cli)  # stride::cli, the command
@@ -69,7 +70,7 @@ set(STRIDE_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/stride)
 set(STRIDE_INSTALL_MODELDIR ${CMAKE_INSTALL_DATADIR}/stride/models)
 install(TARGETS stride_common stride_model stride_muscle_physics stride_contact_physics
                 stride_passive_physics stride_analysis stride_simulate stride_optimizers
-                stride_optimize stride_stability stride_libraries stride
+                stride_optimize stride_collocation stride_stability stride_libraries stride
   EXPORT strideTargets
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
@@ -77,7 +78,7 @@ install(TARGETS stride_common stride_model stride_muscle_physics stride_contact_
   INCLUDES DESTINATION ${STRIDE_INSTALL_INCLUDEDIR})
 # Headers keep their module folders under include/stride, so that
 # `#include "model/build_context.h"` reads the same in and out of the tree.
-foreach(module common model musclemodel contact passive analysis simulate optimize stability)
+foreach(module common model musclemodel contact passive analysis simulate optimize collocation stability)
   install(DIRECTORY ${module}/ DESTINATION ${STRIDE_INSTALL_INCLUDEDIR}/${module}
           FILES_MATCHING PATTERN "*.h" PATTERN "objectives" EXCLUDE)
 endforeach()

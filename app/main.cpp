@@ -17,6 +17,7 @@
 #include "model/model_summary.h"
 #include "model/runner_model.h"
 #include "simulate/run.h"
+#include "collocation/collocation_job.h"
 #include "optimize/optimize_job.h"
 #include "stability/stability_job.h"
 #include "common/atomic_file.h"
@@ -152,6 +153,7 @@ int optimize(const std::vector<std::string>& args) {
                      "                       [--variants NAME,NAME...]\n";
         return 2;
     }
+    stride::registerCollocation();  // optimizer: {type: collocation}
     return stride::runOptimizeJob(o);
 }
 

@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "common/atomic_file.h"
+#include "common/registry.h"
 #include "common/table.h"
 #include "optimize/checkpoint_io.h"
 #include "optimize/experiment.h"
@@ -142,8 +143,8 @@ struct OptimizationOutcome {
     std::string optimizationBlock;
 };
 
-// best.yaml (referring to its model relative to DIR), the simulation files of
-// the best and the measures' part of summary.yaml.
+}  // namespace
+
 std::string writeBest(const std::string& outDir, const Experiment& e, Solution best,
                       const std::string& experimentFile, double* speed, std::string* status) {
     namespace fs = std::filesystem;
@@ -168,6 +169,8 @@ std::string writeBest(const std::string& outDir, const Experiment& e, Solution b
     if (status) *status = run.measures.status;
     return summaryYaml(run.measures);
 }
+
+namespace {
 
 OptimizationOutcome runOptimization(JobPart& part, const OptimizeJobOptions& o,
                                     const BatchEvaluatorMaker& makeEvaluator, int threads, int ranks) {
@@ -288,6 +291,8 @@ OptimizationOutcome runOptimization(JobPart& part, const OptimizeJobOptions& o,
 int runJobPart(JobPart& part, const OptimizeJobOptions& o, const BatchEvaluatorMaker& makeEvaluator,
                int threads, int ranks) {
     Experiment& e = part.experiment;
+    if (const auto* run = Registry<PartRunnerSignature>::instance().find(e.optimizer.string("type", "")))
+        return (*run)(part, o, threads);  // a whole-problem optimizer (collocation/)
     // Scales "initial": the term's magnitude at the start point (same on
     // resume, and kept by the bound rule's repeats: one problem, wider bounds).
     setInitialScales(e);

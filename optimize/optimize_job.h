@@ -71,6 +71,17 @@ void setInitialScales(Experiment& e);
 int runJobPart(JobPart& part, const OptimizeJobOptions& o, const BatchEvaluatorMaker& makeEvaluator,
                int threads, int ranks);
 
+// best.yaml of `best` in outDir (its model relative to DIR, or DIR/model.yaml
+// for a changed model), the simulation files of the best and the measures'
+// part of summary.yaml.
+std::string writeBest(const std::string& outDir, const Experiment& e, Solution best,
+                      const std::string& experimentFile, double* speed, std::string* status);
+
+// An optimizer that takes the whole problem rather than a cost function (the
+// collocation library registers `collocation`): runJobPart hands it the part
+// when the experiment's optimizer `type:` names it. Returns the exit status.
+using PartRunnerSignature = int(JobPart& part, const OptimizeJobOptions& o, int threads);
+
 // Threads per process: the option, or all cores.
 int threadsOf(const OptimizeJobOptions& o);
 

@@ -5,6 +5,8 @@ pkgs=(build-essential cmake libsimbody-dev libeigen3-dev libnlopt-cxx-dev libyam
       libgtest-dev libbenchmark-dev python3-matplotlib
       # optimization over MPI ranks (docs/cluster.md)
       libopenmpi-dev openmpi-bin
+      # direct collocation with IPOPT and MUMPS (collocation/, docs/collocation.md)
+      coinor-libipopt-dev pkg-config
       # scripts/test-sanitizers.sh: clang and libFuzzer's runtime for fuzz/, llvm-symbolizer
       # for readable sanitizer reports (gcc's ASan/UBSan/TSan runtimes come with build-essential)
       clang libclang-rt-14-dev llvm)

@@ -100,3 +100,6 @@ if(MPI_CXX_FOUND)
                                               STRIDE_MPIEXEC="${MPIEXEC_EXECUTABLE}")
   add_dependencies(test_mpi stride)
 endif()
+
+# --- collocation ---
+stride_test(test_collocation SOURCES test_collocation.cpp LIBS stride_collocation)
