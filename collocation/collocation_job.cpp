@@ -28,7 +28,14 @@ const double kDegPerRad = 180.0 / SimTK::Pi;
 struct CollocationOptions {
     int intervals = 50;
     double tolerance = 1e-4;
-    double acceptableTolerance = 1e-3;
+    // "Solved To Acceptable Level": for acceptableIterations iterations in a
+    // row, the scaled NLP error below acceptableTolerance, the constraint
+    // violation below acceptableConstraintTolerance and the objective's
+    // relative change below acceptableObjectiveChange (docs/collocation.md).
+    double acceptableTolerance = 0.2;
+    double acceptableConstraintTolerance = 1e-3;
+    double acceptableObjectiveChange = 1e-4;
+    int acceptableIterations = 10;
     double constraintTolerance = 1e-4;
     int maxIterations = 3000;
     double maxWallSeconds = 0;  // 0: the budget's wall time
@@ -44,7 +51,8 @@ struct CollocationOptions {
 
 CollocationOptions readOptions(const Experiment& e, const OptimizeJobOptions& o) {
     const Config& c = e.optimizer;
-    c.allowOnly({"type", "mesh_intervals", "tolerance", "acceptable_tolerance", "constraint_tolerance",
+    c.allowOnly({"type", "mesh_intervals", "tolerance", "acceptable_tolerance", "acceptable_constraint_tolerance",
+                 "acceptable_objective_change", "acceptable_iterations", "constraint_tolerance",
                  "max_iterations", "max_wall_seconds", "differences", "initial_guess", "polish", "ipopt"});
     CollocationOptions r;
     if (c.has("mesh_intervals")) {
@@ -54,6 +62,13 @@ CollocationOptions readOptions(const Experiment& e, const OptimizeJobOptions& o)
     if (c.has("tolerance")) r.tolerance = c.positive("tolerance");
     if (c.has("acceptable_tolerance")) r.acceptableTolerance = c.positive("acceptable_tolerance");
     if (c.has("constraint_tolerance")) r.constraintTolerance = c.positive("constraint_tolerance");
+    if (c.has("acceptable_constraint_tolerance"))
+        r.acceptableConstraintTolerance = c.positive("acceptable_constraint_tolerance");
+    if (c.has("acceptable_objective_change")) r.acceptableObjectiveChange = c.positive("acceptable_objective_change");
+    if (c.has("acceptable_iterations")) {
+        r.acceptableIterations = static_cast<int>(c.integer("acceptable_iterations"));
+        if (r.acceptableIterations < 0) c["acceptable_iterations"].fail("acceptable_iterations cannot be negative");
+    }
     if (c.has("max_iterations")) {
         r.maxIterations = static_cast<int>(c.integer("max_iterations"));
         if (r.maxIterations < 0) c["max_iterations"].fail("max_iterations cannot be negative");
@@ -131,7 +146,9 @@ int runCollocationPart(JobPart& part, const OptimizeJobOptions& o, int threads) 
     opts->SetNumericValue("tol", co.tolerance);
     opts->SetNumericValue("acceptable_tol", co.acceptableTolerance);
     opts->SetNumericValue("constr_viol_tol", co.constraintTolerance);
-    opts->SetNumericValue("acceptable_constr_viol_tol", 10 * co.constraintTolerance);
+    opts->SetNumericValue("acceptable_constr_viol_tol", co.acceptableConstraintTolerance);
+    opts->SetNumericValue("acceptable_obj_change_tol", co.acceptableObjectiveChange);
+    opts->SetIntegerValue("acceptable_iter", co.acceptableIterations);
     opts->SetIntegerValue("max_iter", co.maxIterations);
     opts->SetIntegerValue("print_level", o.quiet ? 0 : 5);
     if (co.hasIpopt)
@@ -250,6 +267,9 @@ int runCollocationPart(JobPart& part, const OptimizeJobOptions& o, int threads) 
       << "  tolerance: " << formatDouble(co.tolerance) << "\n"
       << "  acceptable_tolerance: " << formatDouble(co.acceptableTolerance) << "\n"
       << "  constraint_tolerance: " << formatDouble(co.constraintTolerance) << "\n"
+      << "  acceptable_constraint_tolerance: " << formatDouble(co.acceptableConstraintTolerance) << "\n"
+      << "  acceptable_objective_change: " << formatDouble(co.acceptableObjectiveChange) << "\n"
+      << "  acceptable_iterations: " << co.acceptableIterations << "\n"
       << "  wall_time_s: " << ipoptWall << "\n"
       << "  cpu_time_s: " << ipoptCpu << "\n"
       << "  jacobian_wall_s: " << tr.jacobianSeconds() << "\n"

@@ -1,14 +1,9 @@
-# Study 1, performance-based run: MinAct from the tracking solution with its
-# co-activation lowered (results/tracking_lowact/best.yaml: Miller's tracking +
-# MinAct variant, from stage 4, then per-muscle pattern gains and offsets;
-# periodic and steady under today's integrator), nothing tracked. Miller's 191 decision variables (optimization.md): the 180
-# excitation nodes, 7 initial angular speeds, arm swing (2), MTP stiffness and
-# the stride duration; the initial angles and the trunk's initial velocity stay
-# at the start's. (With the trunk velocity free, the first runs from stage 4
-# slowed to 2.8-2.9 m/s within 20 min: every criterion here is cheaper slower.)
-# Penalties: periodicity, passive moments, horizontal impulse balance, a
-# speed floor.
-# Budget: at most 1 hour of wall time on 2 cores.
+# Study 1's MinAct problem (minact.yaml: the same model, start, variables and cost
+# terms) by direct collocation with IPOPT (docs/collocation.md): the
+# criterion and PassiveMoments are the objective; Periodicity, GrfImpulse
+# and SpeedRange become constraints with their tolerances, plus the CoM's
+# vertical-velocity periodicity (0.05 m/s). The penalties' weights and
+# scales are not used by collocation; the polish reads them.
 name: collocation_minact
 start: results/tracking_lowact/best.yaml
 reference: ../../data/reference/running_3.5ms_4subjects_mean_sd.csv   # for the report only
@@ -45,6 +40,12 @@ cost:
   # not a target, so the criterion still picks the speed above it. Scale 0.001:
   # a 0.03 m/s shortfall costs as much as the start's criterion.
   - {type: SpeedRange, weight: 1, scale: 0.001, min_m_per_s: 3.05}
-optimizer: {type: collocation, mesh_intervals: 50}
+optimizer:
+  type: collocation
+  mesh_intervals: 50
+  # The replay drifts a few deg/s from the collocation trajectory (stiff
+  # MTP and contact modes): a short shooting polish from the replayed
+  # solution restores the shooting penalties (DIR/polish).
+  polish: {optimizer: {type: cmaes, sigma0: 0.002}, evaluations: 3000}
 budget: {evaluations: 1000000, wall_seconds: 1200}
 seed: 21
