@@ -45,6 +45,7 @@ struct CollocationOptions {
     bool hasPolish = false;
     std::int64_t polishEvaluations = 0;
     double polishSeconds = 0;
+    double angleMargin = 0, velocityMargin = 0, speedMargin = 0;  // TranscriptionOptions' margins
     Config ipopt;              // options handed to IPOPT as they are
     bool hasIpopt = false;
 };
@@ -53,8 +54,15 @@ CollocationOptions readOptions(const Experiment& e, const OptimizeJobOptions& o)
     const Config& c = e.optimizer;
     c.allowOnly({"type", "mesh_intervals", "tolerance", "acceptable_tolerance", "acceptable_constraint_tolerance",
                  "acceptable_objective_change", "acceptable_iterations", "constraint_tolerance",
-                 "max_iterations", "max_wall_seconds", "differences", "initial_guess", "polish", "ipopt"});
+                 "max_iterations", "max_wall_seconds", "differences", "initial_guess", "polish", "ipopt", "margins"});
     CollocationOptions r;
+    if (c.has("margins")) {
+        const Config m = c["margins"];
+        m.allowOnly({"angle_deg", "velocity_deg_per_s", "speed_m_per_s"});
+        r.angleMargin = m.has("angle_deg") ? m.nonNegative("angle_deg") : 0.0;
+        r.velocityMargin = m.has("velocity_deg_per_s") ? m.nonNegative("velocity_deg_per_s") : 0.0;
+        r.speedMargin = m.has("speed_m_per_s") ? m.nonNegative("speed_m_per_s") : 0.0;
+    }
     if (c.has("mesh_intervals")) {
         r.intervals = static_cast<int>(c.integer("mesh_intervals"));
         if (r.intervals < 2 || r.intervals > 2000) c["mesh_intervals"].fail("mesh_intervals must be in [2, 2000]");
@@ -171,6 +179,9 @@ int runCollocationPart(JobPart& part, const OptimizeJobOptions& o, int threads) 
     to.intervals = co.intervals;
     to.threads = threads;
     to.centralDifferences = co.central;
+    to.angleMarginDeg = co.angleMargin;
+    to.velocityMarginDegPerS = co.velocityMargin;
+    to.speedMargin = co.speedMargin;
     Transcription tr(e, to);  // input errors before any file is written
     prepareOutputDirectory(part.outDir);
     const std::string logPath = part.outDir + "/ipopt.log";
@@ -259,6 +270,8 @@ int runCollocationPart(JobPart& part, const OptimizeJobOptions& o, int threads) 
       << "  constraints: " << tr.numConstraints() << "\n"
       << "  jacobian_nonzeros: " << tr.jacobianStructure().size() << "\n"
       << "  differences: " << (co.central ? "central" : "forward") << "\n"
+      << "  margins: {angle_deg: " << formatDouble(co.angleMargin) << ", velocity_deg_per_s: "
+      << formatDouble(co.velocityMargin) << ", speed_m_per_s: " << formatDouble(co.speedMargin) << "}\n"
       << "  ipopt_status: \"" << ipoptStatusName(out.status) << "\"\n"
       << "  converged: " << (converged ? "true" : "false") << "\n"
       << "  iterations: " << out.iterations << "\n"

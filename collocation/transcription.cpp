@@ -19,17 +19,15 @@ namespace {
 const double kDeg = SimTK::Pi / 180.0;
 const double kInf = std::numeric_limits<double>::infinity();
 
-std::string mirrored(const std::string& n) {
-    if (n.size() > 2 && n.compare(n.size() - 2, 2, "_r") == 0) return n.substr(0, n.size() - 1) + "l";
-    if (n.size() > 2 && n.compare(n.size() - 2, 2, "_l") == 0) return n.substr(0, n.size() - 1) + "r";
+// "thigh_r" <-> "thigh_l" (Miller's mirrored periodicity); names without a side stay.
+std::string mirrored(std::string n) {
+    const std::size_t k = n.size();
+    if (k > 2 && n[k - 2] == '_' && (n[k - 1] == 'r' || n[k - 1] == 'l')) n[k - 1] = n[k - 1] == 'r' ? 'l' : 'r';
     return n;
 }
 
-double wrapDeg(double d) {
-    while (d > 180) d -= 360;
-    while (d < -180) d += 360;
-    return d;
-}
+// An angle difference in (-180, 180] deg.
+double wrapDeg(double d) { return std::remainder(d, 360.0); }
 
 // Trapezoidal weight of mesh point k of N.
 double trapWeight(int k, int N) { return k == 0 || k == N ? 0.5 : 1.0; }
@@ -251,6 +249,11 @@ void Transcription::layout(const Experiment& e) {
     }
     if (terms_.empty())
         throw InputError(e.file, 0, "cost", "collocation needs a criterion among the cost terms (MinAct, MinStress)");
+
+    angleTol_ = std::max(0.0, angleTol_ - o_.angleMarginDeg);
+    velTol_ = std::max(0.0, velTol_ - o_.velocityMarginDegPerS);
+    if (speedMin_ > 0) speedMin_ += o_.speedMargin;
+    if (speedMax_ > 0) speedMax_ = std::max(speedMin_, speedMax_ - o_.speedMargin);
 
     // --- constraint rows ---
     nB_ = 0;

@@ -24,6 +24,10 @@ struct TranscriptionOptions {
     int threads = 1;             // Systems evaluating the mesh in parallel
     bool centralDifferences = false;
     double relativeStep = 1e-6;  // finite-difference step, times the variable's scale
+    // Margins inside the penalties' tolerances, for the forward replay's
+    // drift from the mesh trajectory: the periodicity bands shrink by these,
+    // the speed floor rises (and the ceiling falls) by speedMargin.
+    double angleMarginDeg = 0, velocityMarginDegPerS = 0, speedMargin = 0;
 };
 
 // One sparse entry of the constraint Jacobian (row, column).

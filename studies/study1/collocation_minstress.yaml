@@ -43,9 +43,11 @@ cost:
 optimizer:
   type: collocation
   mesh_intervals: 50
-  # The replay drifts a few deg/s from the collocation trajectory (stiff
-  # MTP and contact modes): a short shooting polish from the replayed
-  # solution restores the shooting penalties (DIR/polish).
-  polish: {optimizer: {type: cmaes, sigma0: 0.002}, evaluations: 3000}
+  # The forward replay drifts from the mesh trajectory by up to 0.4 deg and
+  # 5 deg/s at the step's end (stiff MTP and contact modes; the first run
+  # without margins replayed at 2.3 deg / 18.6 deg/s against the 2 / 15
+  # tolerances): the bands are tightened by these margins so that the
+  # replay meets the shooting problem's own penalties.
+  margins: {angle_deg: 0.5, velocity_deg_per_s: 5, speed_m_per_s: 0.005}
 budget: {evaluations: 1000000, wall_seconds: 1200}
 seed: 21
