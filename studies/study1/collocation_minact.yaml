@@ -43,11 +43,11 @@ cost:
 optimizer:
   type: collocation
   mesh_intervals: 50
-  # The forward replay drifts from the mesh trajectory by up to 0.4 deg and
-  # 5 deg/s at the step's end (stiff MTP and contact modes; the first run
-  # without margins replayed at 2.3 deg / 18.6 deg/s against the 2 / 15
-  # tolerances): the bands are tightened by these margins so that the
-  # replay meets the shooting problem's own penalties.
+  # The forward replay drifts from the mesh trajectory at the step's end
+  # (stiff MTP and contact modes): without margins it replayed at 2.3 deg /
+  # 18.6 deg/s against the 2 / 15 tolerances. With these margins it replays
+  # at 1.7 deg / 15.9 deg/s, inside Miller's 3 / 20; a velocity margin of 8
+  # made the toes drift more (20.8 deg/s). docs/collocation.md, "Study 1".
   margins: {angle_deg: 0.5, velocity_deg_per_s: 5, speed_m_per_s: 0.005}
 budget: {evaluations: 1000000, wall_seconds: 1200}
 seed: 21

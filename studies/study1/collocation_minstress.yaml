@@ -43,11 +43,10 @@ cost:
 optimizer:
   type: collocation
   mesh_intervals: 50
-  # The forward replay drifts from the mesh trajectory by up to 0.4 deg and
-  # 5 deg/s at the step's end (stiff MTP and contact modes; the first run
-  # without margins replayed at 2.3 deg / 18.6 deg/s against the 2 / 15
-  # tolerances): the bands are tightened by these margins so that the
-  # replay meets the shooting problem's own penalties.
-  margins: {angle_deg: 0.5, velocity_deg_per_s: 5, speed_m_per_s: 0.005}
+  # The forward replay drifts from the mesh trajectory at the step's end
+  # (stiff MTP and contact modes). With a velocity margin of 5 the right toes
+  # replayed at 25.3 deg/s, with 8 at 22.3 deg/s: above Miller's 20 either
+  # way (docs/collocation.md, "Study 1").
+  margins: {angle_deg: 0.5, velocity_deg_per_s: 8, speed_m_per_s: 0.005}
 budget: {evaluations: 1000000, wall_seconds: 1200}
 seed: 21
