@@ -188,7 +188,33 @@ int runCollocationPart(JobPart& part, const OptimizeJobOptions& o, int threads) 
     opts->SetStringValue("output_file", logPath);
     opts->SetIntegerValue("file_print_level", 5);
     const Solution guess = co.initialGuess.empty() ? e.start : Solution::loadFile(co.initialGuess);
-    std::vector<double> x0 = tr.guessFrom(guess);
+    // A previous run's own mesh trajectory, when it sits beside its best.yaml
+    // on the same mesh and model: a warm restart. Otherwise the forward
+    // simulation of the solution.
+    std::vector<std::vector<double>> previous;
+    if (!co.initialGuess.empty()) {
+        const fs::path sto = fs::path(co.initialGuess).parent_path() / "collocation.sto";
+        if (fs::exists(sto)) {
+            const Table t = readSto(sto.string());
+            bool same = static_cast<int>(t.rows.size()) == tr.intervals() + 1 &&
+                        static_cast<int>(t.columns.size()) == tr.stateSize() + 1;
+            for (int i = 0; same && i < tr.stateSize(); ++i) same = t.columns[i + 1] == tr.stateName(i);
+            if (same)
+                for (const auto& row : t.rows) previous.emplace_back(row.begin() + 1, row.end());
+            if (!o.quiet)
+                std::fprintf(stderr, "[collocation %s] %s %s\n", e.name.c_str(),
+                             same ? "warm restart from the mesh trajectory" : "not the same mesh, so not restarting from",
+                             sto.string().c_str());
+        }
+    }
+    std::vector<double> x0 = tr.guessFrom(guess, previous);
+    if (!previous.empty()) {
+        // Keep the restart point where it is: IPOPT would push it 1 % into
+        // the box, and nodes at 0 or 1 moved by that break the defects.
+        opts->SetNumericValue("bound_push", 1e-8);
+        opts->SetNumericValue("bound_frac", 1e-8);
+        opts->SetNumericValue("mu_init", 1e-5);
+    }
     if (!o.quiet)
         std::fprintf(stderr,
                      "[collocation %s] %d mesh intervals, %d variables, %d constraints, %zu Jacobian entries, %d threads\n",

@@ -488,7 +488,9 @@ void Transcription::evaluateBoundary(const std::vector<double>& x, bool withJaco
     }
 }
 
-std::vector<double> Transcription::guessFrom(const Solution& sol) {
+std::vector<double> Transcription::guessFrom(const Solution& sol) { return guessFrom(sol, {}); }
+
+std::vector<double> Transcription::guessFrom(const Solution& sol, const std::vector<std::vector<double>>& states) {
     Worker& w = *workers_[0];
     const RunnerModel& m = *w.model;
     std::vector<double> x(nx_, 0);
@@ -517,6 +519,16 @@ std::vector<double> Transcription::guessFrom(const Solution& sol) {
                 }
             }
             std::copy(y.begin(), y.end(), x.begin() + k * ny_);
+        }
+    }
+    if (!states.empty()) {
+        if (static_cast<int>(states.size()) != N_ + 1)
+            throw std::invalid_argument("the previous trajectory has " + std::to_string(states.size()) +
+                                        " mesh points, this mesh " + std::to_string(N_ + 1));
+        for (int k = 0; k <= N_; ++k) {
+            if (static_cast<int>(states[k].size()) != ny_)
+                throw std::invalid_argument("the previous trajectory's states do not match the model's");
+            std::copy(states[k].begin(), states[k].end(), x.begin() + k * ny_);
         }
     }
     const ControlValues cv = sol.controlsFor(m);

@@ -62,6 +62,10 @@ public:
     // The variables of a solution: its forward simulation sampled at the mesh
     // points (RK-Merson, accuracy 1e-6) and its controls. Sets the scales.
     std::vector<double> guessFrom(const Solution& s);
+    // The same, with the states at the mesh points taken from `states`
+    // ((N + 1) x stateSize(), a previous run's collocation.sto) instead of
+    // the forward simulation: a warm restart on the same mesh.
+    std::vector<double> guessFrom(const Solution& s, const std::vector<std::vector<double>>& states);
 
     // Values at x (each evaluates the mesh once for a new x).
     double objective(const std::vector<double>& x);
