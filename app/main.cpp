@@ -17,6 +17,7 @@
 #include "model/model_summary.h"
 #include "model/runner_model.h"
 #include "simulate/run.h"
+#include "collocation/collocation_job.h"
 #include "optimize/optimize_job.h"
 #include "stability/stability_job.h"
 #include "common/atomic_file.h"
@@ -107,6 +108,7 @@ int optimize(const std::vector<std::string>& args) {
     if (!p.parse(args)) return 0;
     if (p.given("--budget")) o.maxEvaluations = budget;
     if (o.resume && o.force) throw stride::InputError("command line", 0, "--force", "give --resume or --force, not both");
+    stride::registerCollocation();  // optimizer: {type: collocation}
     return stride::runOptimizeJob(o);
 }
 

@@ -127,3 +127,5 @@ stride_test(test_exit_codes SOURCES test_exit_codes.cpp LIBS stride_simulate)
 target_compile_definitions(test_exit_codes PRIVATE STRIDE_EXE="$<TARGET_FILE:stride>")
 target_include_directories(test_exit_codes PRIVATE ${PROJECT_SOURCE_DIR})
 add_dependencies(test_exit_codes stride)
+# --- collocation ---
+stride_test(test_collocation SOURCES test_collocation.cpp LIBS stride_collocation)
