@@ -247,6 +247,31 @@ void Transcription::layout(const Experiment& e) {
                                  "' (objectives: MinAct, MinStress, PassiveMoments; constraints: Periodicity, "
                                  "VerticalPeriodicity, GrfImpulse, SpeedRange)");
     }
+    // The experiment's `constraints:` block (optimize/constraints/) poses the same
+    // conditions as the penalties above, and is read the same way.
+    for (const Config& c : e.constraints) {
+        const std::string type = c.string("type");
+        if (type == "Periodicity") {
+            angleTol_ = c.number("angle_tolerance_deg", 3.0);
+            velTol_ = c.number("velocity_tolerance_deg_per_s", 20.0);
+        } else if (type == "VerticalPeriodicity") {
+            vyTol_ = c.number("tolerance_m_per_s", 0.05);
+        } else if (type == "GrfImpulse") {
+            impulseTol_ = c.number("tolerance", 0.03);
+            gImpulse_ = 0;  // placed below
+        } else if (type == "Speed") {
+            if (c.has("target_m_per_s")) {
+                speedMin_ = speedMax_ = c.number("target_m_per_s");
+            } else {
+                speedMin_ = c.number("min_m_per_s", 0.0);
+                speedMax_ = c.number("max_m_per_s", 0.0);
+            }
+        } else {
+            throw InputError(c.file(), c["type"].line(), c["type"].path(),
+                             "collocation has no transcription of the constraint '" + type +
+                                 "' (Periodicity, VerticalPeriodicity, GrfImpulse, Speed)");
+        }
+    }
     if (terms_.empty())
         throw InputError(e.file, 0, "cost", "collocation needs a criterion among the cost terms (MinAct, MinStress)");
 

@@ -146,9 +146,17 @@ namespace {
 // What makes a part fail before its first evaluation, checked before any
 // part runs or any directory is made: its directory (a previous run, without
 // --force or --resume) and a budget too small for the optimizer's first batch.
+// A whole-problem optimizer registered for the experiment's optimizer type
+// (collocation/), or null; a chain (a list of stages) has none.
+const Registry<PartRunnerSignature>::Factory* partRunnerFor(const Experiment& e) {
+    if (!e.optimizer.isMap()) return nullptr;
+    return Registry<PartRunnerSignature>::instance().find(e.optimizer.string("type", ""));
+}
+
 void checkBeforeRunning(const JobPart& part, const OptimizeJobOptions& o) {
     checkRunDirectory(part.outDir, o.force, o.resume);
     const Experiment& e = part.experiment;
+    if (partRunnerFor(e)) return;  // it checks its own options and budget
     const std::int64_t budget = o.maxEvaluations >= 0 ? o.maxEvaluations : e.budget.maxEvaluations;
     const auto optimizer = makeOptimizer(e.optimizer);
     const std::size_t firstBatch = optimizer->firstBatchSize(e.dimension());
@@ -374,8 +382,7 @@ int runParts(JobPart& part, const OptimizeJobOptions& o, const BatchEvaluatorMak
 int runJobPart(JobPart& part, const OptimizeJobOptions& o, const BatchEvaluatorMaker& makeEvaluator,
                int threads, int ranks) {
     Experiment& e = part.experiment;
-    if (const auto* run = Registry<PartRunnerSignature>::instance().find(e.optimizer.string("type", "")))
-        return (*run)(part, o, threads);  // a whole-problem optimizer (collocation/)
+    if (const auto* run = partRunnerFor(e)) return (*run)(part, o, threads);  // a whole-problem optimizer
     // Scales "initial": the term's magnitude at the start point (same on
     // resume, and kept by the bound rule's repeats: one problem, wider bounds).
     setInitialScales(e);
