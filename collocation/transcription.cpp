@@ -219,6 +219,22 @@ void Transcription::layout(const Experiment& e) {
     param(pT_, "stride_duration", st.strideDuration);
 
     // --- cost terms: criteria into the objective, penalties into constraints ---
+    // A periodicity, vertical-periodicity or impulse condition: the same keys as
+    // a penalty in the cost list and as an entry of the `constraints:` block.
+    auto condition = [&](const Config& c, const std::string& type, double impulseDefault) {
+        if (type == "Periodicity") {
+            angleTol_ = c.number("angle_tolerance_deg", 3.0);
+            velTol_ = c.number("velocity_tolerance_deg_per_s", 20.0);
+        } else if (type == "VerticalPeriodicity") {
+            vyTol_ = c.number("tolerance_m_per_s", 0.05);
+        } else if (type == "GrfImpulse") {
+            impulseTol_ = c.number("tolerance", impulseDefault);
+            gImpulse_ = 0;  // placed below
+        } else {
+            return false;
+        }
+        return true;
+    };
     for (std::size_t i = 0; i < e.costTerms.size(); ++i) {
         const Config& c = e.costTerms[i];
         const std::string type = c.string("type");
@@ -230,15 +246,8 @@ void Transcription::layout(const Experiment& e) {
         if (type == "MinAct") terms_.push_back({type, "min_act", factor});
         else if (type == "MinStress") terms_.push_back({type, "min_stress", factor});
         else if (type == "PassiveMoments") terms_.push_back({type, "passive_moment_integral", factor});
-        else if (type == "Periodicity") {
-            angleTol_ = c.number("angle_tolerance_deg", 3.0);
-            velTol_ = c.number("velocity_tolerance_deg_per_s", 20.0);
-        } else if (type == "VerticalPeriodicity") {
-            vyTol_ = c.number("tolerance_m_per_s", 0.05);
-        } else if (type == "GrfImpulse") {
-            impulseTol_ = c.number("tolerance", 0.0);
-            gImpulse_ = 0;  // placed below
-        } else if (type == "SpeedRange") {
+        else if (condition(c, type, 0.0)) continue;
+        else if (type == "SpeedRange") {
             speedMin_ = c.number("min_m_per_s", 0.0);
             speedMax_ = c.number("max_m_per_s", 0.0);
         } else
@@ -251,14 +260,8 @@ void Transcription::layout(const Experiment& e) {
     // conditions as the penalties above, and is read the same way.
     for (const Config& c : e.constraints) {
         const std::string type = c.string("type");
-        if (type == "Periodicity") {
-            angleTol_ = c.number("angle_tolerance_deg", 3.0);
-            velTol_ = c.number("velocity_tolerance_deg_per_s", 20.0);
-        } else if (type == "VerticalPeriodicity") {
-            vyTol_ = c.number("tolerance_m_per_s", 0.05);
-        } else if (type == "GrfImpulse") {
-            impulseTol_ = c.number("tolerance", 0.03);
-            gImpulse_ = 0;  // placed below
+        if (condition(c, type, 0.03)) {
+            continue;
         } else if (type == "Speed") {
             if (c.has("target_m_per_s")) {
                 speedMin_ = speedMax_ = c.number("target_m_per_s");

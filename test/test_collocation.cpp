@@ -208,3 +208,39 @@ TEST(Collocation, UnsupportedTermsAndBadOptionsAreInputErrors) {
     expectInputError(kCost, "{type: collocation, ipopt: {no_such_option: 3}}", "no_such_option");
     fs::remove_all(dir);
 }
+
+// The `constraints:` block (optimize/constraints/) and the cost list's
+// penalties state the same conditions: collocation makes the same constraint
+// rows with the same bounds from either form.
+TEST(Collocation, TheConstraintsBlockGivesTheRowsOfTheSamePenalties) {
+    const std::string dirA = stride::testing::makeTempDir("colloc_pen");
+    const std::string dirB = stride::testing::makeTempDir("colloc_con");
+    Experiment a = Experiment::loadFile(smallExperiment(dirA, kCost, "{type: collocation}"));
+    Experiment b = Experiment::loadFile(smallExperiment(
+        dirB,
+        "  - {type: MinAct, weight: 1, scale: 1}\n"
+        "  - {type: PassiveMoments, weight: 0.01, scale: 100}\n"
+        "constraints:\n"
+        "  - {type: Periodicity, angle_tolerance_deg: 2, velocity_tolerance_deg_per_s: 15}\n"
+        "  - {type: GrfImpulse, tolerance: 0.03}\n"
+        "  - {type: Speed, min_m_per_s: 3.0}\n",
+        "{type: collocation}"));
+    a.costScales.assign(a.costTerms.size(), 1.0);
+    b.costScales.assign(b.costTerms.size(), 1.0);
+    TranscriptionOptions o;
+    o.intervals = 4;
+    o.threads = 1;
+    Transcription ta(a, o), tb(b, o);
+    ASSERT_EQ(ta.numConstraints(), tb.numConstraints());
+    for (int i = 0; i < ta.numConstraints(); ++i) {
+        EXPECT_EQ(ta.constraintName(i), tb.constraintName(i));
+        EXPECT_EQ(ta.constraintLower()[i], tb.constraintLower()[i]) << ta.constraintName(i);
+        EXPECT_EQ(ta.constraintUpper()[i], tb.constraintUpper()[i]) << ta.constraintName(i);
+    }
+    // Without them there are fewer rows: the block is read, not ignored.
+    Experiment c = Experiment::loadFile(smallExperiment(
+        stride::testing::makeTempDir("colloc_none"), "  - {type: MinAct, weight: 1, scale: 1}\n", "{type: collocation}"));
+    c.costScales.assign(c.costTerms.size(), 1.0);
+    Transcription tc(c, o);
+    EXPECT_LT(tc.numConstraints(), tb.numConstraints());
+}
