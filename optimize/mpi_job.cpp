@@ -67,7 +67,9 @@ int runOptimizeJobOverMpi(const OptimizeJobOptions& o) {
     int status = 0;
     std::exception_ptr error;
     try {
-        parts = loadJobParts(o);
+        OptimizeJobOptions mine = o;
+        mine.checkOutputDirectory = rank == 0;  // DIR is rank 0's to check (optimize_job.h)
+        parts = loadJobParts(mine);
     } catch (const InputError&) {
         status = 2;
         error = std::current_exception();

@@ -154,7 +154,7 @@ const Registry<PartRunnerSignature>::Factory* partRunnerFor(const Experiment& e)
 }
 
 void checkBeforeRunning(const JobPart& part, const OptimizeJobOptions& o) {
-    checkRunDirectory(part.outDir, o.force, o.resume);
+    if (o.checkOutputDirectory) checkRunDirectory(part.outDir, o.force, o.resume);
     const Experiment& e = part.experiment;
     if (partRunnerFor(e)) return;  // it checks its own options and budget
     const std::int64_t budget = o.maxEvaluations >= 0 ? o.maxEvaluations : e.budget.maxEvaluations;

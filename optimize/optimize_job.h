@@ -22,6 +22,10 @@ struct OptimizeJobOptions {
     int threads = 0;                 // per process; 0: all cores (one per rank under MPI)
     bool resume = false;
     bool force = false;              // replace a previous run in outDir (else refused, unless resume)
+    // Check DIR before running (refused if it holds a run; writable). Over MPI only
+    // rank 0 checks: the ranks share DIR, and one rank's clean-up of stale
+    // temporary files would race another's write probe.
+    bool checkOutputDirectory = true;
     std::int64_t maxEvaluations = -1;  // -1: the experiment's budget
     double maxSeconds = -1;
     // MPI: seconds a rank may hold a candidate before the run fails as hung;
