@@ -5,6 +5,7 @@
 #include <csignal>
 
 #include "bindings.h"
+#include "common/option_parser.h"
 #include "optimize/optimize_job.h"
 
 namespace stride::python {
@@ -22,7 +23,8 @@ void bindOptimize(py::module_& m) {
         o.resume = resume;
         o.quiet = quiet;
         o.variants = variants;
-        if (threads < 0 || threads > 1024) throw InputError("", 0, "threads", "must lie in [0, 1024]");
+        if (threads < 0 || threads > kMaxThreads)  // the command line's bound (common/option_parser.h)
+            throw InputError("", 0, "threads", "must lie in [0, " + std::to_string(kMaxThreads) + "]");
         // The job handles SIGINT/SIGTERM itself (it stops at the next batch and
         // keeps the checkpoint); Python's handlers come back afterwards.
         struct sigaction oldInt {}, oldTerm {};

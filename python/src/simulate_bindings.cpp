@@ -8,6 +8,7 @@
 #include "convert.h"
 #include "simulate/output_files.h"
 #include "simulate/run.h"
+#include "simulate/setting_bounds.h"
 
 namespace stride::python {
 
@@ -33,16 +34,16 @@ SimulateOptions simulateOptions(py::object reference, py::object emg, py::object
     if (!emg.is_none()) o.emgFile = py::str(emg);
     if (!fullStride.is_none()) o.fullStride = fullStride.cast<bool>() ? 1 : 0;
     if (!integrator.is_none()) o.integrator = py::str(integrator);
-    if (!accuracy.is_none()) {
-        o.accuracy = accuracy.cast<double>();
-        if (!(o.accuracy >= 1e-14 && o.accuracy <= 1))
-            throw InputError("", 0, "accuracy", "must lie in [1e-14, 1], found " + formatNumber(o.accuracy));
-    }
-    if (!maxStep.is_none()) {
-        o.maxStep = maxStep.cast<double>();
-        if (!(o.maxStep > 0 && o.maxStep <= 1))
-            throw InputError("", 0, "max_step", "must lie in (0, 1] s, found " + formatNumber(o.maxStep));
-    }
+    // The command line's bounds (simulate/setting_bounds.h): accuracy 1 would
+    // abort the interpreter in Simbody's assertion.
+    auto bounded = [](py::object value, const char* key) {
+        const double v = value.cast<double>();
+        const Bound& b = settingBound(key);
+        if (!b.contains(v)) throw InputError("", 0, key, b.violation(formatNumber(v)));
+        return v;
+    };
+    if (!accuracy.is_none()) o.accuracy = bounded(accuracy, "accuracy");
+    if (!maxStep.is_none()) o.maxStep = bounded(maxStep, "max_step");
     return o;
 }
 

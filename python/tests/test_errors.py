@@ -42,6 +42,11 @@ def test_bad_excitations_and_options(solution_file):
         stride.simulate(sol, integrator="euler_forward")
     with pytest.raises(stride.InputError, match="accuracy"):
         stride.simulate(sol, accuracy=-1)
+    # The command line's bound: Simbody asserts accuracy < 1 (it would end the interpreter).
+    with pytest.raises(stride.InputError, match="accuracy"):
+        stride.simulate(sol, integrator="rk_merson", accuracy=1.0)
+    with pytest.raises(stride.InputError, match="max_step"):
+        stride.simulate(sol, max_step=1.0)
 
 
 def test_a_missing_file(tmp_path):
